@@ -1,0 +1,2 @@
+add_subdirectory(criteria)
+add_subdirectory(channels)
