@@ -1,0 +1,27 @@
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace crashsweep::cli {
+
+/// Options of `crashsweep criteria FILE.csv`.
+struct CriteriaOptions {
+  std::filesystem::path file;
+  std::string units = "m/s2";    ///< "g" or "m/s2": the unit of the acceleration columns
+  std::string cfc = "1000";      ///< "1000", "600", "180", "60" or "none"
+  std::string format = "table";  ///< "table" or "json"
+};
+
+/// Criteria of one head or chest acceleration channel file as a JSON object (keys in
+/// DESIGN 3.1). Throws channels::ChannelFileError or std::invalid_argument for unusable input.
+nlohmann::ordered_json channel_criteria(const CriteriaOptions& options);
+
+/// Runs the command: prints the result to `out` and errors to `err`; returns the exit code.
+/// Nothing is printed to `out` unless the whole result is ready.
+int run_criteria(const CriteriaOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace crashsweep::cli

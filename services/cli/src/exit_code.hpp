@@ -1,0 +1,13 @@
+#pragma once
+
+namespace crashsweep::cli {
+
+/// Exit codes of every crashsweep command (DESIGN 3.1).
+enum ExitCode : int {
+  kExitOk = 0,                  ///< all good
+  kExitCasesFailed = 1,         ///< finished, but some cases failed
+  kExitInvalidInput = 2,        ///< usage or invalid input: nothing run, nothing written
+  kExitServiceUnavailable = 3,  ///< a service could not be reached or started
+};
+
+}  // namespace crashsweep::cli
