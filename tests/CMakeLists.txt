@@ -1,0 +1,37 @@
+include(GoogleTest)
+
+# unit tests: the libraries alone, no processes, no network
+add_executable(crashsweep_unit_tests
+  unit/hic_test.cpp
+  unit/clip_test.cpp
+  unit/cfc_filter_test.cpp
+  unit/head_test.cpp
+  unit/body_region_criteria_test.cpp
+  unit/channel_csv_test.cpp
+  unit/window_extremum_test.cpp)
+# the window helper is private to the criteria library; its test reaches in
+target_include_directories(crashsweep_unit_tests PRIVATE support ${PROJECT_SOURCE_DIR}/common/criteria/src)
+target_link_libraries(crashsweep_unit_tests PRIVATE crashsweep_criteria crashsweep_channels fmt::fmt GTest::gtest_main)
+crashsweep_apply_warnings(crashsweep_unit_tests)
+gtest_discover_tests(crashsweep_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# integration tests: real binaries and real DDS domains on loopback, one domain id per executable
+set(CRASHSWEEP_DDS_CONFIG "file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml")
+
+add_executable(crashsweep_cli_tests integration/cli_criteria_test.cpp)
+target_include_directories(crashsweep_cli_tests PRIVATE support)
+target_compile_definitions(crashsweep_cli_tests PRIVATE CRASHSWEEP_BINARY="$<TARGET_FILE:crashsweep>")
+target_link_libraries(crashsweep_cli_tests PRIVATE fmt::fmt nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(crashsweep_cli_tests crashsweep)
+crashsweep_apply_warnings(crashsweep_cli_tests)
+gtest_discover_tests(crashsweep_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+add_executable(crashsweep_idl_tests integration/idl_roundtrip_test.cpp)
+target_link_libraries(crashsweep_idl_tests PRIVATE crashsweep_idl CycloneDDS::ddsc GTest::gtest_main)
+gtest_discover_tests(crashsweep_idl_tests TEST_PREFIX "dds."
+  PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60
+  ENVIRONMENT "CYCLONEDDS_URI=${CRASHSWEEP_DDS_CONFIG};CRASHSWEEP_TEST_DOMAIN=41")
+
+if(CRASHSWEEP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

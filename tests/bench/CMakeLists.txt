@@ -1,0 +1,9 @@
+# benchmarks: they print figures; no test asserts on time
+find_package(benchmark REQUIRED)
+
+add_executable(crashsweep_criteria_bench criteria_bench.cpp)
+target_link_libraries(crashsweep_criteria_bench PRIVATE crashsweep_criteria benchmark::benchmark)
+
+# run once, briefly, in the suite so a broken benchmark is noticed; figures come from deploy/bench.sh
+add_test(NAME bench.criteria_smoke COMMAND crashsweep_criteria_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.criteria_smoke PROPERTIES LABELS bench)
