@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Builds crashsweep and runs every test, on a fresh Debian 12 machine as on a developer's:
+#   1. installs the Debian packages (deploy/install-deps.sh),
+#   2. builds with warnings as errors and runs the whole suite (unit, integration, benchmark smoke),
+#   3. builds again under AddressSanitizer + UndefinedBehaviorSanitizer and runs the unit and
+#      integration tests there,
+#   4. checks formatting (clang-format) and, with CRASHSWEEP_TIDY=1 or in CI, clang-tidy.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash deploy/install-deps.sh
+jobs="$(nproc)"
+
+echo "== build (warnings as errors) and test" >&2
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCRASHSWEEP_WERROR=ON >/dev/null
+cmake --build build/release -j "$jobs"
+
+echo "== format" >&2
+git ls-files -co --exclude-standard -- '*.cpp' '*.hpp' '*.h' | xargs clang-format --dry-run --Werror
+
+if [ "${CRASHSWEEP_TIDY:-${CI:-}}" = "1" ] || [ "${CI:-}" = "true" ]; then
+  echo "== clang-tidy" >&2
+  git ls-files -co --exclude-standard -- '*.cpp' | xargs run-clang-tidy -p build/release -quiet >build/release/clang-tidy.log 2>&1 ||
+    { sed 's/\x1b\[[0-9;]*m//g' build/release/clang-tidy.log | grep -E "error:|warning:" >&2; exit 1; }
+fi
+
+echo "== sanitizers (ASan + UBSan)" >&2
+cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCRASHSWEEP_SANITIZE=ON \
+  -DCRASHSWEEP_WERROR=ON -DCRASHSWEEP_BUILD_BENCH=OFF >/dev/null
+cmake --build build/sanitize -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build/sanitize -j "$jobs" -L 'unit|integration' --output-on-failure --timeout 600
+
+echo "== test suite" >&2
+ctest --test-dir build/release -j "$jobs" --output-on-failure --timeout 600
