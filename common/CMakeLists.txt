@@ -1,2 +1,3 @@
 add_subdirectory(criteria)
 add_subdirectory(channels)
+add_subdirectory(sim)

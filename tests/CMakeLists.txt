@@ -8,17 +8,19 @@ add_executable(crashsweep_unit_tests
   unit/head_test.cpp
   unit/body_region_criteria_test.cpp
   unit/channel_csv_test.cpp
-  unit/window_extremum_test.cpp)
+  unit/window_extremum_test.cpp
+  unit/contact_law_test.cpp
+  unit/head_drop_test.cpp)
 # the window helper is private to the criteria library; its test reaches in
 target_include_directories(crashsweep_unit_tests PRIVATE support ${PROJECT_SOURCE_DIR}/common/criteria/src)
-target_link_libraries(crashsweep_unit_tests PRIVATE crashsweep_criteria crashsweep_channels fmt::fmt GTest::gtest_main)
+target_link_libraries(crashsweep_unit_tests PRIVATE crashsweep_criteria crashsweep_channels crashsweep_sim fmt::fmt GTest::gtest_main)
 crashsweep_apply_warnings(crashsweep_unit_tests)
 gtest_discover_tests(crashsweep_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # integration tests: real binaries and real DDS domains on loopback, one domain id per executable
 set(CRASHSWEEP_DDS_CONFIG "file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml")
 
-add_executable(crashsweep_cli_tests integration/cli_criteria_test.cpp)
+add_executable(crashsweep_cli_tests integration/cli_criteria_test.cpp integration/cli_simulate_test.cpp)
 target_include_directories(crashsweep_cli_tests PRIVATE support)
 target_compile_definitions(crashsweep_cli_tests PRIVATE CRASHSWEEP_BINARY="$<TARGET_FILE:crashsweep>")
 target_link_libraries(crashsweep_cli_tests PRIVATE fmt::fmt nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -184,4 +184,24 @@ ChannelTable read_channel_csv(const std::filesystem::path& path, const ChannelFi
   return table;
 }
 
+void write_channel_csv(const std::filesystem::path& path, const std::vector<std::string>& names,
+                       const std::vector<criteria::Channel>& channels) {
+  if (names.size() != channels.size() || channels.empty()) {
+    throw std::invalid_argument(
+        fmt::format("{}: {} names for {} channels", path.string(), names.size(), channels.size()));
+  }
+  for (const auto& channel : channels)
+    criteria::require_same_sampling(channels.front(), channel, path.c_str());
+  std::ofstream output(path);
+  if (!output) throw std::runtime_error(fmt::format("{}: cannot write", path.string()));
+  output << "time," << fmt::format("{}", fmt::join(names, ",")) << '\n';
+  const criteria::Channel& first = channels.front();
+  for (std::size_t i = 0; i < first.values.size(); ++i) {
+    std::string row = fmt::format("{:.17g}", first.time_at(i));
+    for (const auto& channel : channels) row += fmt::format(",{:.17g}", channel.values[i]);
+    output << row << '\n';
+  }
+  if (!output) throw std::runtime_error(fmt::format("{}: write failed", path.string()));
+}
+
 }  // namespace crashsweep::channels

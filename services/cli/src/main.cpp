@@ -5,6 +5,7 @@
 
 #include "criteria_command.hpp"
 #include "exit_code.hpp"
+#include "simulate_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace crashsweep::cli;
@@ -31,6 +32,31 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"table", "json"}))
       ->capture_default_str();
 
+  // crashsweep simulate --scenario ...
+  SimulateOptions simulate;
+  CLI::App* simulate_command =
+      app.add_subcommand("simulate", "Run one case in-process on ODE and print its criteria");
+  simulate_command->add_option("--scenario", simulate.scenario, "scenario")
+      ->required()
+      ->check(CLI::IsMember({"head-drop", "helmet-drop"}));
+  simulate_command->add_option("--drop-height-m", simulate.drop_height_m,
+                               "free-fall height onto the anvil, m");
+  simulate_command->add_option("--impact-speed-mps", simulate.impact_speed_mps,
+                               "speed at contact, m/s");
+  simulate_command
+      ->add_option("--orientation", simulate.orientation, "side of the head that meets the anvil")
+      ->check(CLI::IsMember({"frontal", "lateral", "occipital", "crown"}))
+      ->capture_default_str();
+  simulate_command->add_option("--step-s", simulate.step_s, "fixed ODE step and sensor interval, s")
+      ->capture_default_str();
+  simulate_command->add_option("--duration-s", simulate.duration_s, "simulated time, s")
+      ->capture_default_str();
+  simulate_command->add_option("--channels", simulate.channels_dir,
+                               "write the sensor channels as CSV here");
+  simulate_command->add_option("--format", simulate.format, "output format")
+      ->check(CLI::IsMember({"table", "json"}))
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -39,5 +65,6 @@ int main(int argc, char** argv) {
   }
 
   if (criteria_command->parsed()) return run_criteria(criteria, std::cout, std::cerr);
+  if (simulate_command->parsed()) return run_simulate(simulate, std::cout, std::cerr);
   return kExitInvalidInput;
 }

@@ -52,4 +52,11 @@ struct ChannelFileRules {
 /// Throws ChannelFileError naming the file, the line and the reason for anything else.
 ChannelTable read_channel_csv(const std::filesystem::path& path, const ChannelFileRules& rules);
 
+/// Writes channels that share one sampling as CSV: a `time` column in s, then one column per
+/// name, 17 significant digits (so reading it back gives the same doubles). Throws
+/// std::invalid_argument if the sampling differs or the names do not match the channels, and
+/// std::runtime_error if the file cannot be written.
+void write_channel_csv(const std::filesystem::path& path, const std::vector<std::string>& names,
+                       const std::vector<criteria::Channel>& channels);
+
 }  // namespace crashsweep::channels

@@ -1,0 +1,12 @@
+# the ODE crash model: contact law, worlds, scenarios. Model data live in data/ as files.
+add_library(crashsweep_sim STATIC
+  src/contact_law.cpp
+  src/contact_table.cpp
+  src/ode_world.cpp
+  src/head_drop.cpp)
+target_include_directories(crashsweep_sim PUBLIC include)
+target_compile_definitions(crashsweep_sim PRIVATE CRASHSWEEP_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(crashsweep_sim
+  PUBLIC crashsweep_criteria PkgConfig::ODE
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
+crashsweep_apply_warnings(crashsweep_sim)

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <crashsweep/sim/contact_law.hpp>
+
+namespace crashsweep::sim {
+
+/// A model data file that cannot be used: what() reads "FILE:LINE: key: reason".
+class DataFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Contact laws per unordered pair of contact classes ("head", "helmet", "rigid", "road", ...).
+class ContactTable {
+ public:
+  /// Reads a table such as common/sim/data/contact_laws.toml: an array `pair` of tables with
+  /// `a`, `b`, `stiffness`, `exponent`, `damping`, `damping_depth`, `friction`,
+  /// `friction_velocity`. Throws DataFileError naming file, line and key for a missing or
+  /// wrongly typed key, an unknown key, an out-of-range value or a pair given twice.
+  static ContactTable load(const std::filesystem::path& path);
+
+  /// The law between classes `a` and `b` in either order. Throws std::out_of_range if none.
+  [[nodiscard]] const ContactLaw& law(const std::string& a, const std::string& b) const;
+
+  /// Replaces (or adds) the law of a pair, e.g. for a case's contact damping override.
+  void set(const std::string& a, const std::string& b, const ContactLaw& law);
+
+ private:
+  std::map<std::pair<std::string, std::string>, ContactLaw> laws_;
+};
+
+/// The directory of the model data files: $CRASHSWEEP_DATA_DIR if set, else the source tree's
+/// common/sim/data this build was made from.
+std::filesystem::path model_data_dir();
+
+}  // namespace crashsweep::sim

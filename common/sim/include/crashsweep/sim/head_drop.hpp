@@ -1,0 +1,68 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <crashsweep/criteria/channel.hpp>
+#include <crashsweep/sim/contact_table.hpp>
+
+namespace crashsweep::sim {
+
+/// Which side of the head meets the plate.
+enum class ImpactSide { kFrontal, kLateral, kOccipital, kCrown };
+
+/// Parses "frontal", "lateral", "occipital" or "crown". Throws std::invalid_argument otherwise.
+ImpactSide parse_impact_side(const std::string& text);
+
+/// A head, bare or in a full-face helmet, falling onto a flat rigid anvil (49 CFR 572.32 head
+/// drop; ECE R22.05 flat-anvil impact).
+struct HeadDropCase {
+  bool helmet = false;
+  double impact_speed_mps = 2.716;  ///< at first contact; 376 mm of free fall gives 2.716 m/s
+  ImpactSide side = ImpactSide::kFrontal;
+  double step_s = 1e-4;       ///< fixed ODE step, also the sensor interval
+  double duration_s = 0.040;  ///< simulated time from just before contact
+};
+
+/// Refuses a case outside its valid ranges with std::invalid_argument naming the parameter and
+/// its range: impact speed (0, 15] m/s, step [1e-6, 1e-4] s (the sensors need 10 kHz for
+/// CFC 1000), duration [0.005, 1] s.
+void require_valid(const HeadDropCase& drop);
+
+/// Head mass properties (thesis Tables 4-1, 4-2) and the helmet (about 1.4 kg).
+struct HeadModel {
+  double head_mass_kg = 4.137;
+  double head_inertia_kgm2[3] = {200.271e-4, 221.546e-4,
+                                 144.552e-4};  ///< principal, head axes x, y, z
+  double head_radius_m = 0.090;                ///< contact sphere of the bare head
+  double helmet_mass_kg = 1.4;
+  double helmet_radius_m = 0.150;  ///< outer shell, concentric with the head
+};
+
+/// What a drop produced: the sensor channels (at the head centre of mass, in head axes, SI) and
+/// the impact kinematics.
+struct HeadDropResult {
+  std::string status = "ok";  ///< "ok" or "diverged"
+  std::string message;
+  std::vector<std::string>
+      channel_names;  ///< ax, ay, az (m/s²), wx, wy, wz (rad/s), alphax, alphay, alphaz (rad/s²)
+  std::vector<criteria::Channel> channels;
+  double impact_speed_mps = 0.0;
+  double rebound_speed_mps = 0.0;  ///< upward speed when contact ended (0 if it did not)
+  double max_penetration_m = 0.0;
+  double contact_duration_s = 0.0;
+  double simulated_s = 0.0;
+
+  /// The channel called `name`. Throws std::out_of_range if there is none.
+  [[nodiscard]] const criteria::Channel& channel(const std::string& name) const;
+};
+
+/// Runs one drop on a fresh ODE world with laws from `contacts` (classes "head"/"helmet" against
+/// "rigid"). Never throws for physics that goes wrong: a non-finite state or a penetration past
+/// half the contact radius ends the run with status "diverged" and a message naming body and time.
+/// Throws std::invalid_argument for an invalid case (see require_valid) and std::out_of_range if
+/// the table lacks a law it needs.
+HeadDropResult run_head_drop(const HeadDropCase& drop, const ContactTable& contacts,
+                             const HeadModel& model = HeadModel{});
+
+}  // namespace crashsweep::sim

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <ode/ode.h>
+
+namespace crashsweep::sim {
+
+/// Standard gravity along -z, in m/s².
+inline constexpr double kGravity_mps2 = 9.80665;
+
+/// One ODE world and collision space per case, created and destroyed together. ODE is
+/// initialised once per process and its collision data once per thread. Gravity is -z.
+/// Stepping is dWorldStep (the exact LCP solver), fixed step, so a case is reproducible.
+class OdeWorld {
+ public:
+  OdeWorld();
+  ~OdeWorld();
+  OdeWorld(const OdeWorld&) = delete;
+  OdeWorld& operator=(const OdeWorld&) = delete;
+
+  [[nodiscard]] dWorldID world() const { return world_; }
+  [[nodiscard]] dSpaceID space() const { return space_; }
+
+  /// Advances the world by `step_s` seconds. Throws std::invalid_argument for a non-positive step.
+  void step(double step_s);
+
+ private:
+  dWorldID world_ = nullptr;
+  dSpaceID space_ = nullptr;
+};
+
+}  // namespace crashsweep::sim

@@ -1,0 +1,42 @@
+#include <mutex>
+#include <stdexcept>
+
+#include <crashsweep/sim/ode_world.hpp>
+
+namespace crashsweep::sim {
+namespace {
+
+void initialise_ode_for_this_thread() {
+  static std::once_flag process_once;
+  std::call_once(process_once, [] {
+    if (dInitODE2(0) == 0) throw std::runtime_error("ODE could not be initialised");
+  });
+  thread_local const bool thread_ready = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+  if (!thread_ready)
+    throw std::runtime_error("ODE could not allocate collision data for this thread");
+}
+
+}  // namespace
+
+OdeWorld::OdeWorld() {
+  initialise_ode_for_this_thread();
+  world_ = dWorldCreate();
+  // a simple space checks pairs in creation order: the same contacts in the same order every run
+  space_ = dSimpleSpaceCreate(nullptr);
+  dWorldSetGravity(world_, 0.0, 0.0, -kGravity_mps2);
+  // penalty contacts carry the impact physics; ODE's own constraint softening is kept off
+  dWorldSetERP(world_, 0.2);
+  dWorldSetCFM(world_, 1e-10);
+}
+
+OdeWorld::~OdeWorld() {
+  dSpaceDestroy(space_);
+  dWorldDestroy(world_);
+}
+
+void OdeWorld::step(double step_s) {
+  if (!(step_s > 0.0)) throw std::invalid_argument("ODE step must be positive");
+  dWorldStep(world_, step_s);
+}
+
+}  // namespace crashsweep::sim

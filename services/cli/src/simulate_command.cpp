@@ -1,0 +1,177 @@
+#include "simulate_command.hpp"
+
+#include <cmath>
+#include <ctime>
+#include <ostream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include <crashsweep/channels/channel_csv.hpp>
+#include <crashsweep/criteria/cfc_filter.hpp>
+#include <crashsweep/criteria/clip.hpp>
+#include <crashsweep/criteria/colour_band.hpp>
+#include <crashsweep/criteria/head.hpp>
+#include <crashsweep/criteria/hic.hpp>
+#include <crashsweep/criteria/resultant.hpp>
+#include <crashsweep/criteria/units.hpp>
+#include <crashsweep/sim/contact_table.hpp>
+#include <crashsweep/sim/head_drop.hpp>
+#include <crashsweep/sim/ode_world.hpp>
+
+#include "exit_code.hpp"
+
+namespace crashsweep::cli {
+namespace {
+
+namespace cr = crashsweep::criteria;
+
+double process_cpu_s() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+sim::HeadDropCase drop_case(const SimulateOptions& options) {
+  sim::HeadDropCase drop;
+  drop.helmet = options.scenario == "helmet-drop";
+  if (options.drop_height_m && options.impact_speed_mps) {
+    throw std::invalid_argument("give --drop-height-m or --impact-speed-mps, not both");
+  }
+  if (options.drop_height_m) {
+    if (!(*options.drop_height_m > 0.0 && *options.drop_height_m <= 5.0)) {
+      throw std::invalid_argument(
+          fmt::format("--drop-height-m {} is outside (0, 5] m", *options.drop_height_m));
+    }
+    drop.impact_speed_mps = std::sqrt(2.0 * sim::kGravity_mps2 * *options.drop_height_m);
+  } else if (options.impact_speed_mps) {
+    drop.impact_speed_mps = *options.impact_speed_mps;
+  } else {
+    // the references' own conditions: 376 mm (49 CFR 572.32), 7.5 m/s (ECE R22.05)
+    drop.impact_speed_mps = drop.helmet ? 7.5 : std::sqrt(2.0 * sim::kGravity_mps2 * 0.376);
+  }
+  drop.side = sim::parse_impact_side(options.orientation);
+  drop.step_s = options.step_s;
+  drop.duration_s = options.duration_s;
+  sim::require_valid(drop);
+  return drop;
+}
+
+nlohmann::ordered_json hic_json(const cr::HicResult& result) {
+  return {{"value", result.value}, {"t1", result.t1_s}, {"t2", result.t2_s}};
+}
+
+std::string table_text(const nlohmann::ordered_json& r) {
+  std::string text;
+  const auto row = [&text](const char* key, const std::string& value) {
+    text += fmt::format("{:<26}{}\n", key, value);
+  };
+  row("scenario", r["scenario"].get<std::string>());
+  row("status",
+      r["status"].get<std::string>() + (r["message"].get<std::string>().empty()
+                                            ? ""
+                                            : " (" + r["message"].get<std::string>() + ")"));
+  row("impact speed", fmt::format("{:.3f} m/s ({})", r["impact_speed_mps"].get<double>(),
+                                  r["orientation"].get<std::string>()));
+  if (r["status"] == "ok") {
+    row("peak", fmt::format("{:.1f} g at {:.4f} s", r["peak_g"].get<double>(),
+                            r["peak_time_s"].get<double>()));
+    row("3 ms clip", fmt::format("{:.1f} g", r["a3ms_g"].get<double>()));
+    row("HIC15", fmt::format("{:.1f}", r["hic15"]["value"].get<double>()));
+    row("HIC36", fmt::format("{:.1f}", r["hic36"]["value"].get<double>()));
+    row("rebound speed", fmt::format("{:.3f} m/s", r["rebound_speed_mps"].get<double>()));
+    row("max penetration", fmt::format("{:.2f} mm", 1000.0 * r["max_penetration_m"].get<double>()));
+    row("contact duration",
+        fmt::format("{:.2f} ms", 1000.0 * r["contact_duration_s"].get<double>()));
+  }
+  row("simulated / cpu",
+      fmt::format("{:.3f} s / {:.4f} s", r["simulated_s"].get<double>(), r["cpu_s"].get<double>()));
+  return text;
+}
+
+}  // namespace
+
+nlohmann::ordered_json simulate(const SimulateOptions& options) {
+  if (options.scenario != "head-drop" && options.scenario != "helmet-drop") {
+    throw std::invalid_argument(fmt::format("unknown scenario '{}'", options.scenario));
+  }
+  const sim::HeadDropCase drop = drop_case(options);
+  const sim::ContactTable contacts =
+      sim::ContactTable::load(sim::model_data_dir() / "contact_laws.toml");
+
+  const double cpu_start = process_cpu_s();
+  const sim::HeadDropResult run = sim::run_head_drop(drop, contacts);
+
+  nlohmann::ordered_json result;
+  result["scenario"] = options.scenario;
+  result["status"] = run.status;
+  result["message"] = run.message;
+  result["orientation"] = options.orientation;
+  result["impact_speed_mps"] = run.impact_speed_mps;
+  result["step_s"] = drop.step_s;
+  if (run.status == "ok") {
+    // head CFC 1000 per axis, then the resultant (thesis and J211)
+    const cr::Channel a =
+        cr::resultant(cr::cfc_filter(run.channel("ax"), cr::ChannelFrequencyClass::kCfc1000),
+                      cr::cfc_filter(run.channel("ay"), cr::ChannelFrequencyClass::kCfc1000),
+                      cr::cfc_filter(run.channel("az"), cr::ChannelFrequencyClass::kCfc1000));
+    const cr::Channel alpha =
+        cr::resultant(run.channel("alphax"), run.channel("alphay"), run.channel("alphaz"));
+    const cr::Peak peak = cr::peak(a);
+    const cr::HicResult hic15 = cr::hic15(a);
+    result["peak_g"] = cr::to_g(peak.value);
+    result["peak_time_s"] = peak.time_s;
+    result["a3ms_g"] = cr::to_g(cr::clip_3ms(a));
+    result["hic15"] = hic_json(hic15);
+    result["hic36"] = hic_json(cr::hic36(a));
+    result["skull_fracture_risk"] = cr::skull_fracture_probability(hic15.value);
+    result["peak_angular_acceleration_radps2"] = cr::peak(alpha).value;
+    result["gambit"] = cr::gambit(a, alpha).value;
+    result["bands"] = {{"hic15", cr::to_string(cr::hic_band(hic15.value))},
+                       {"peak_g", cr::to_string(cr::peak_g_band(cr::to_g(peak.value)))}};
+  } else {
+    result["peak_g"] = nullptr;
+    result["a3ms_g"] = nullptr;
+    result["hic15"] = nullptr;
+    result["hic36"] = nullptr;
+  }
+  result["rebound_speed_mps"] = run.rebound_speed_mps;
+  result["max_penetration_m"] = run.max_penetration_m;
+  result["contact_duration_s"] = run.contact_duration_s;
+  result["simulated_s"] = run.simulated_s;
+  result["cpu_s"] = process_cpu_s() - cpu_start;
+
+  if (!options.channels_dir.empty() && !run.channels.front().values.empty()) {
+    std::filesystem::create_directories(options.channels_dir);
+    // acceleration apart, so `crashsweep criteria head_acceleration.csv` reads it back
+    channels::write_channel_csv(options.channels_dir / "head_acceleration.csv", {"ax", "ay", "az"},
+                                {run.channel("ax"), run.channel("ay"), run.channel("az")});
+    channels::write_channel_csv(
+        options.channels_dir / "head_rotation.csv",
+        {"wx", "wy", "wz", "alphax", "alphay", "alphaz"},
+        {run.channel("wx"), run.channel("wy"), run.channel("wz"), run.channel("alphax"),
+         run.channel("alphay"), run.channel("alphaz")});
+  }
+  return result;
+}
+
+int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err) {
+  nlohmann::ordered_json result;
+  try {
+    result = simulate(options);
+  } catch (const std::invalid_argument& error) {
+    err << "crashsweep simulate: " << error.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const sim::DataFileError& error) {
+    err << "crashsweep simulate: " << error.what() << '\n';
+    return kExitInvalidInput;
+  }
+  if (options.format == "json") {
+    out << result.dump(2) << '\n';
+  } else {
+    out << table_text(result);
+  }
+  return result["status"] == "ok" ? kExitOk : kExitCasesFailed;
+}
+
+}  // namespace crashsweep::cli

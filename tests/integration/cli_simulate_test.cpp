@@ -1,0 +1,104 @@
+// `crashsweep simulate` for the drop scenarios as a user runs it.
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "process.hpp"
+#include "temp_dir.hpp"
+
+namespace crashsweep {
+namespace {
+
+using testing::run_process;
+using testing::TempDir;
+
+TEST(CliSimulate, HeadDropJsonHasTheCriteriaAndChannelsReadBackTheSame) {
+  const TempDir dir;
+  const auto channels = dir.path() / "channels";
+  const auto run = run_process({CRASHSWEEP_BINARY, "simulate", "--scenario", "head-drop",
+                                "--format", "json", "--channels", channels.string()},
+                               dir.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key :
+       {"status", "message", "peak_g", "a3ms_g", "hic15", "hic36", "simulated_s", "cpu_s"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["status"], "ok");
+  EXPECT_GE(json["peak_g"].get<double>(), 225.0);
+  EXPECT_LE(json["peak_g"].get<double>(), 275.0);
+
+  // the simulated head channel through `crashsweep criteria` gives the same HIC15
+  const auto criteria =
+      run_process({CRASHSWEEP_BINARY, "criteria", (channels / "head_acceleration.csv").string(),
+                   "--units", "m/s2", "--format", "json"},
+                  dir.path());
+  ASSERT_EQ(criteria.exit_code, 0) << criteria.err;
+  const auto read_back = nlohmann::json::parse(criteria.out);
+  EXPECT_NEAR(read_back["hic15"]["value"].get<double>(), json["hic15"]["value"].get<double>(),
+              1e-6 * json["hic15"]["value"].get<double>());
+  EXPECT_NEAR(read_back["peak_g"].get<double>(), json["peak_g"].get<double>(),
+              1e-6 * json["peak_g"].get<double>());
+}
+
+TEST(CliSimulate, HelmetDropAtTheEceSpeedByDefault) {
+  const TempDir dir;
+  const auto run = run_process(
+      {CRASHSWEEP_BINARY, "simulate", "--scenario", "helmet-drop", "--format", "json"}, dir.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_DOUBLE_EQ(json["impact_speed_mps"].get<double>(), 7.5);
+  EXPECT_LT(json["hic36"]["value"].get<double>(), 2400.0);
+}
+
+TEST(CliSimulate, SameCaseSameOutputBitForBit) {
+  const TempDir dir;
+  const std::vector<std::string> arguments{CRASHSWEEP_BINARY, "simulate",      "--scenario",
+                                           "helmet-drop",     "--orientation", "crown",
+                                           "--format",        "json"};
+  auto first = nlohmann::json::parse(run_process(arguments, dir.path()).out);
+  auto second = nlohmann::json::parse(run_process(arguments, dir.path()).out);
+  first.erase("cpu_s");
+  second.erase("cpu_s");
+  EXPECT_EQ(first.dump(), second.dump());
+}
+
+TEST(CliSimulate, InvalidOptionsExit2BeforeAnythingRuns) {
+  const TempDir dir;
+  const auto both = run_process({CRASHSWEEP_BINARY, "simulate", "--scenario", "head-drop",
+                                 "--drop-height-m", "1", "--impact-speed-mps", "2"},
+                                dir.path());
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_TRUE(both.out.empty());
+  const auto slow = run_process(
+      {CRASHSWEEP_BINARY, "simulate", "--scenario", "head-drop", "--step-s", "0.001"}, dir.path());
+  EXPECT_EQ(slow.exit_code, 2);
+  EXPECT_NE(slow.err.find("10 kHz"), std::string::npos) << slow.err;
+  const auto high = run_process(
+      {CRASHSWEEP_BINARY, "simulate", "--scenario", "head-drop", "--drop-height-m", "9"},
+      dir.path());
+  EXPECT_EQ(high.exit_code, 2);
+  EXPECT_NE(high.err.find("(0, 5] m"), std::string::npos) << high.err;
+  EXPECT_EQ(
+      run_process({CRASHSWEEP_BINARY, "simulate", "--scenario", "rollover"}, dir.path()).exit_code,
+      2);
+}
+
+TEST(CliSimulate, ACorruptedDataFileIsRefused) {
+  const TempDir dir;
+  const auto data = dir.path() / "data";
+  std::filesystem::create_directories(data);
+  dir.write("data/contact_laws.toml",
+            "[[pair]]\na = \"head\"\nb = \"rigid\"\nstiffness = \"stiff\"\n");
+  const std::string assignment = "CRASHSWEEP_DATA_DIR=" + data.string();
+  const auto run = run_process(
+      {"/usr/bin/env", assignment, CRASHSWEEP_BINARY, "simulate", "--scenario", "head-drop"},
+      dir.path());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("contact_laws.toml:4: stiffness: expected a number"), std::string::npos)
+      << run.err;
+}
+
+}  // namespace
+}  // namespace crashsweep
