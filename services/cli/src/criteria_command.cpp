@@ -7,13 +7,10 @@
 
 #include <crashsweep/channels/channel_csv.hpp>
 #include <crashsweep/criteria/cfc_filter.hpp>
-#include <crashsweep/criteria/clip.hpp>
-#include <crashsweep/criteria/colour_band.hpp>
-#include <crashsweep/criteria/head.hpp>
-#include <crashsweep/criteria/hic.hpp>
-#include <crashsweep/criteria/resultant.hpp>
+#include <crashsweep/criteria/head_channel.hpp>
 #include <crashsweep/criteria/units.hpp>
 
+#include "criteria_json.hpp"
 #include "exit_code.hpp"
 
 namespace crashsweep::cli {
@@ -23,10 +20,6 @@ namespace cr = crashsweep::criteria;
 
 // a record shorter than the HIC15 window cannot be told from a truncated one
 constexpr double kMinimumRecord_s = 0.015;
-
-nlohmann::ordered_json hic_json(const cr::HicResult& result) {
-  return {{"value", result.value}, {"t1", result.t1_s}, {"t2", result.t2_s}};
-}
 
 std::string table_text(const nlohmann::ordered_json& result) {
   const auto hic_row = [](const nlohmann::ordered_json& value) {
@@ -72,48 +65,32 @@ nlohmann::ordered_json channel_criteria(const CriteriaOptions& options) {
   }
 
   // J211: filter each axis, then form the resultant
-  const bool filtered = options.cfc != "none";
-  if (filtered) {
-    const cr::ChannelFrequencyClass cfc = cr::parse_channel_frequency_class(options.cfc);
-    for (auto& channel : table.channels) {
-      try {
-        channel = cr::cfc_filter(channel, cfc);
-      } catch (const std::invalid_argument& error) {
-        throw std::invalid_argument(fmt::format("{}: {}", options.file.string(), error.what()));
-      }
-    }
+  std::optional<cr::ChannelFrequencyClass> cfc;
+  if (options.cfc != "none") cfc = cr::parse_channel_frequency_class(options.cfc);
+  cr::HeadChannelCriteria head;
+  const cr::Channel& first = table.channels.front();
+  try {
+    head = table.names.size() == 1
+               ? cr::head_channel_criteria(cr::filtered(first, cfc))
+               : cr::head_channel_criteria(table.column("ax"), table.column("ay"),
+                                           table.column("az"), cfc);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(fmt::format("{}: {}", options.file.string(), error.what()));
   }
-  const cr::Channel acceleration =
-      table.names.size() == 1
-          ? table.channels.front()
-          : cr::resultant(table.column("ax"), table.column("ay"), table.column("az"));
-
-  const cr::Peak peak = cr::peak(acceleration);
-  const cr::HicResult hic15 = cr::hic15(acceleration);
-  const cr::HicResult hic36 = cr::hic36(acceleration);
 
   nlohmann::ordered_json result;
   result["file"] = options.file.string();
-  result["samples"] = acceleration.values.size();
-  result["sample_rate_hz"] = acceleration.sample_rate_hz;
-  result["duration_s"] = acceleration.duration_s();
+  result["samples"] = first.values.size();
+  result["sample_rate_hz"] = first.sample_rate_hz;
+  result["duration_s"] = first.duration_s();
   result["units"] = options.units;
-  if (filtered) {
-    result["cfc"] = std::stoi(options.cfc);
+  if (cfc) {
+    result["cfc"] = cr::class_number(*cfc);
   } else {
     result["cfc"] = "none";
   }
   result["resultant_of"] = table.names;
-  result["peak_g"] = cr::to_g(peak.value);
-  result["peak_time_s"] = peak.time_s;
-  result["a3ms_g"] = cr::to_g(cr::clip_3ms(acceleration));
-  result["a3ms_continuous_g"] = cr::to_g(cr::clip_continuous(acceleration, 0.003));
-  result["hic15"] = hic_json(hic15);
-  result["hic36"] = hic_json(hic36);
-  result["skull_fracture_risk"] = cr::skull_fracture_probability(hic15.value);
-  result["skull_fracture_risk_hic36"] = cr::skull_fracture_probability(hic36.value);
-  result["bands"] = {{"hic15", cr::to_string(cr::hic_band(hic15.value))},
-                     {"peak_g", cr::to_string(cr::peak_g_band(cr::to_g(peak.value)))}};
+  add_head_criteria(result, head);
   return result;
 }
 

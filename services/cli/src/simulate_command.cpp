@@ -9,16 +9,14 @@
 
 #include <crashsweep/channels/channel_csv.hpp>
 #include <crashsweep/criteria/cfc_filter.hpp>
-#include <crashsweep/criteria/clip.hpp>
-#include <crashsweep/criteria/colour_band.hpp>
 #include <crashsweep/criteria/head.hpp>
-#include <crashsweep/criteria/hic.hpp>
+#include <crashsweep/criteria/head_channel.hpp>
 #include <crashsweep/criteria/resultant.hpp>
-#include <crashsweep/criteria/units.hpp>
 #include <crashsweep/sim/contact_table.hpp>
 #include <crashsweep/sim/head_drop.hpp>
 #include <crashsweep/sim/ode_world.hpp>
 
+#include "criteria_json.hpp"
 #include "exit_code.hpp"
 
 namespace crashsweep::cli {
@@ -55,10 +53,6 @@ sim::HeadDropCase drop_case(const SimulateOptions& options) {
   drop.duration_s = options.duration_s;
   sim::require_valid(drop);
   return drop;
-}
-
-nlohmann::ordered_json hic_json(const cr::HicResult& result) {
-  return {{"value", result.value}, {"t1", result.t1_s}, {"t2", result.t2_s}};
 }
 
 std::string table_text(const nlohmann::ordered_json& r) {
@@ -111,24 +105,15 @@ nlohmann::ordered_json simulate(const SimulateOptions& options) {
   result["step_s"] = drop.step_s;
   if (run.status == "ok") {
     // head CFC 1000 per axis, then the resultant (thesis and J211)
-    const cr::Channel a =
-        cr::resultant(cr::cfc_filter(run.channel("ax"), cr::ChannelFrequencyClass::kCfc1000),
-                      cr::cfc_filter(run.channel("ay"), cr::ChannelFrequencyClass::kCfc1000),
-                      cr::cfc_filter(run.channel("az"), cr::ChannelFrequencyClass::kCfc1000));
+    const auto cfc = cr::ChannelFrequencyClass::kCfc1000;
+    const cr::Channel linear = cr::resultant(cr::cfc_filter(run.channel("ax"), cfc),
+                                             cr::cfc_filter(run.channel("ay"), cfc),
+                                             cr::cfc_filter(run.channel("az"), cfc));
     const cr::Channel alpha =
         cr::resultant(run.channel("alphax"), run.channel("alphay"), run.channel("alphaz"));
-    const cr::Peak peak = cr::peak(a);
-    const cr::HicResult hic15 = cr::hic15(a);
-    result["peak_g"] = cr::to_g(peak.value);
-    result["peak_time_s"] = peak.time_s;
-    result["a3ms_g"] = cr::to_g(cr::clip_3ms(a));
-    result["hic15"] = hic_json(hic15);
-    result["hic36"] = hic_json(cr::hic36(a));
-    result["skull_fracture_risk"] = cr::skull_fracture_probability(hic15.value);
+    add_head_criteria(result, cr::head_channel_criteria(linear));
     result["peak_angular_acceleration_radps2"] = cr::peak(alpha).value;
-    result["gambit"] = cr::gambit(a, alpha).value;
-    result["bands"] = {{"hic15", cr::to_string(cr::hic_band(hic15.value))},
-                       {"peak_g", cr::to_string(cr::peak_g_band(cr::to_g(peak.value)))}};
+    result["gambit"] = cr::gambit(linear, alpha).value;
   } else {
     result["peak_g"] = nullptr;
     result["a3ms_g"] = nullptr;
