@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <crashsweep/criteria/cfc_filter.hpp>
+#include <crashsweep/criteria/head_channel.hpp>
 #include <crashsweep/criteria/hic.hpp>
 #include <crashsweep/criteria/resultant.hpp>
 #include <crashsweep/criteria/units.hpp>
@@ -32,11 +33,9 @@ ContactTable linear_spring(double stiffness) {
 }
 
 cr::Channel head_resultant(const HeadDropResult& run, bool filtered) {
-  if (!filtered) return cr::resultant(run.channel("ax"), run.channel("ay"), run.channel("az"));
-  const auto cfc = cr::ChannelFrequencyClass::kCfc1000;
-  return cr::resultant(cr::cfc_filter(run.channel("ax"), cfc),
-                       cr::cfc_filter(run.channel("ay"), cfc),
-                       cr::cfc_filter(run.channel("az"), cfc));
+  return cr::filtered_resultant(
+      run.channel("ax"), run.channel("ay"), run.channel("az"),
+      filtered ? std::optional{cr::ChannelFrequencyClass::kCfc1000} : std::nullopt);
 }
 
 TEST(OdeWorld, FreeFallMatchesTheAnalyticAnswer) {

@@ -29,8 +29,12 @@ Channel filtered(const Channel& channel, std::optional<ChannelFrequencyClass> cf
 HeadChannelCriteria head_channel_criteria(const Channel& x_mps2, const Channel& y_mps2,
                                           const Channel& z_mps2,
                                           std::optional<ChannelFrequencyClass> cfc) {
-  return head_channel_criteria(
-      resultant(filtered(x_mps2, cfc), filtered(y_mps2, cfc), filtered(z_mps2, cfc)));
+  return head_channel_criteria(filtered_resultant(x_mps2, y_mps2, z_mps2, cfc));
+}
+
+Channel filtered_resultant(const Channel& x, const Channel& y, const Channel& z,
+                           std::optional<ChannelFrequencyClass> cfc) {
+  return resultant(filtered(x, cfc), filtered(y, cfc), filtered(z, cfc));
 }
 
 }  // namespace crashsweep::criteria

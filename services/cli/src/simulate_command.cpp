@@ -105,10 +105,9 @@ nlohmann::ordered_json simulate(const SimulateOptions& options) {
   result["step_s"] = drop.step_s;
   if (run.status == "ok") {
     // head CFC 1000 per axis, then the resultant (thesis and J211)
-    const auto cfc = cr::ChannelFrequencyClass::kCfc1000;
-    const cr::Channel linear = cr::resultant(cr::cfc_filter(run.channel("ax"), cfc),
-                                             cr::cfc_filter(run.channel("ay"), cfc),
-                                             cr::cfc_filter(run.channel("az"), cfc));
+    const cr::Channel linear =
+        cr::filtered_resultant(run.channel("ax"), run.channel("ay"), run.channel("az"),
+                               cr::ChannelFrequencyClass::kCfc1000);
     const cr::Channel alpha =
         cr::resultant(run.channel("alphax"), run.channel("alphay"), run.channel("alphaz"));
     add_head_criteria(result, cr::head_channel_criteria(linear));

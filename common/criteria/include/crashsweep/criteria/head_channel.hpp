@@ -37,4 +37,9 @@ HeadChannelCriteria head_channel_criteria(const Channel& x_mps2, const Channel& 
 /// Filters one channel with `cfc`, or returns it unchanged for none.
 Channel filtered(const Channel& channel, std::optional<ChannelFrequencyClass> cfc);
 
+/// The resultant of three axes, each filtered with `cfc` first (none: unfiltered), as J211 asks.
+/// Throws std::invalid_argument for a sample rate too low for the class or differing sampling.
+Channel filtered_resultant(const Channel& x, const Channel& y, const Channel& z,
+                           std::optional<ChannelFrequencyClass> cfc);
+
 }  // namespace crashsweep::criteria
