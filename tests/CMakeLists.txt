@@ -10,7 +10,9 @@ add_executable(crashsweep_unit_tests
   unit/channel_csv_test.cpp
   unit/window_extremum_test.cpp
   unit/contact_law_test.cpp
-  unit/head_drop_test.cpp)
+  unit/head_drop_test.cpp
+  unit/body_model_test.cpp
+  unit/human_body_test.cpp)
 # the window helper is private to the criteria library; its test reaches in
 target_include_directories(crashsweep_unit_tests PRIVATE support ${PROJECT_SOURCE_DIR}/common/criteria/src)
 target_link_libraries(crashsweep_unit_tests PRIVATE crashsweep_criteria crashsweep_channels crashsweep_sim fmt::fmt GTest::gtest_main)

@@ -10,7 +10,8 @@ add_library(crashsweep_criteria STATIC
   src/thorax.cpp
   src/lower_extremity.cpp
   src/colour_band.cpp
-  src/head_channel.cpp)
+  src/head_channel.cpp
+  src/channel_set.cpp)
 target_include_directories(crashsweep_criteria PUBLIC include)
 target_link_libraries(crashsweep_criteria PRIVATE fmt::fmt)
 crashsweep_apply_warnings(crashsweep_criteria)

@@ -1,12 +1,19 @@
-# the ODE crash model: contact law, worlds, scenarios. Model data live in data/ as files.
+# the ODE crash model: contact law, body, worlds, scenarios. Model data live in data/ as files.
 add_library(crashsweep_sim STATIC
   src/contact_law.cpp
   src/contact_table.cpp
+  src/penalty_contacts.cpp
   src/ode_world.cpp
+  src/com_sensor.cpp
+  src/body_model.cpp
+  src/joint_resistance.cpp
+  src/human_body.cpp
+  src/body_sensors.cpp
+  src/body_fall.cpp
   src/head_drop.cpp)
 target_include_directories(crashsweep_sim PUBLIC include)
 target_compile_definitions(crashsweep_sim PRIVATE CRASHSWEEP_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(crashsweep_sim
-  PUBLIC crashsweep_criteria PkgConfig::ODE
+  PUBLIC crashsweep_criteria PkgConfig::ODE Eigen3::Eigen
   PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
 crashsweep_apply_warnings(crashsweep_sim)

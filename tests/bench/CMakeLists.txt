@@ -7,3 +7,8 @@ target_link_libraries(crashsweep_criteria_bench PRIVATE crashsweep_criteria benc
 # run once, briefly, in the suite so a broken benchmark is noticed; figures come from deploy/bench.sh
 add_test(NAME bench.criteria_smoke COMMAND crashsweep_criteria_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.criteria_smoke PROPERTIES LABELS bench)
+
+add_executable(crashsweep_body_bench body_bench.cpp)
+target_link_libraries(crashsweep_body_bench PRIVATE crashsweep_sim benchmark::benchmark)
+add_test(NAME bench.body_smoke COMMAND crashsweep_body_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.body_smoke PROPERTIES LABELS bench)

@@ -42,10 +42,10 @@ TEST(ChannelCsv, ReadsThreeAxesInAnyOrderWithCommentsAndCrlf) {
       "ok.csv", "# exported\r\ntime, az ,ax,ay\r\n0,3,1,2\r\n0.0001,6,4,5\r\n\r\n0.0002,9,7,8\r\n");
   const ChannelTable table = read_channel_csv(file, head_rules());
   ASSERT_EQ(table.names.size(), 3u);
-  EXPECT_EQ(table.column("ax").values, (std::vector<double>{1, 4, 7}));
-  EXPECT_EQ(table.column("az").values, (std::vector<double>{3, 6, 9}));
-  EXPECT_NEAR(table.column("ay").sample_rate_hz, 10000.0, 1e-6);
-  EXPECT_THROW((void)table.column("a"), std::out_of_range);
+  EXPECT_EQ(table.channel("ax").values, (std::vector<double>{1, 4, 7}));
+  EXPECT_EQ(table.channel("az").values, (std::vector<double>{3, 6, 9}));
+  EXPECT_NEAR(table.channel("ay").sample_rate_hz, 10000.0, 1e-6);
+  EXPECT_THROW((void)table.channel("a"), std::out_of_range);
 }
 
 TEST(ChannelCsv, RefusesMissingColumns) {

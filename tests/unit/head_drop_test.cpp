@@ -34,7 +34,7 @@ ContactTable linear_spring(double stiffness) {
 
 cr::Channel head_resultant(const HeadDropResult& run, bool filtered) {
   return cr::filtered_resultant(
-      run.channel("ax"), run.channel("ay"), run.channel("az"),
+      run.sensors.channel("ax"), run.sensors.channel("ay"), run.sensors.channel("az"),
       filtered ? std::optional{cr::ChannelFrequencyClass::kCfc1000} : std::nullopt);
 }
 
@@ -129,9 +129,10 @@ TEST(HeadDrop, TwoRunsAreBitIdentical) {
   drop.side = ImpactSide::kLateral;
   const HeadDropResult first = run_head_drop(drop, shipped_laws());
   const HeadDropResult second = run_head_drop(drop, shipped_laws());
-  ASSERT_EQ(first.channels.size(), second.channels.size());
-  for (std::size_t i = 0; i < first.channels.size(); ++i) {
-    EXPECT_EQ(first.channels[i].values, second.channels[i].values) << first.channel_names[i];
+  ASSERT_EQ(first.sensors.channels.size(), second.sensors.channels.size());
+  for (std::size_t i = 0; i < first.sensors.channels.size(); ++i) {
+    EXPECT_EQ(first.sensors.channels[i].values, second.sensors.channels[i].values)
+        << first.sensors.names[i];
   }
   EXPECT_EQ(first.rebound_speed_mps, second.rebound_speed_mps);
 }
@@ -150,7 +151,7 @@ TEST(HeadDrop, ImpactShowsOnTheHeadAxisThatFacesTheAnvil) {
     HeadDropCase drop;
     drop.side = e.side;
     const HeadDropResult run = run_head_drop(drop, shipped_laws());
-    const cr::Peak along = cr::peak_magnitude(run.channel(e.axis));
+    const cr::Peak along = cr::peak_magnitude(run.sensors.channel(e.axis));
     const double total = cr::peak(head_resultant(run, false)).value;
     EXPECT_NEAR(e.sign * along.value, total, 1e-6 * total) << e.axis;
   }

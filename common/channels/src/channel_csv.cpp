@@ -62,12 +62,6 @@ ChannelFileError::ChannelFileError(std::filesystem::path path, std::size_t line,
       line_(line),
       reason_(std::move(reason)) {}
 
-const criteria::Channel& ChannelTable::column(const std::string& name) const {
-  const auto found = std::find(names.begin(), names.end(), name);
-  if (found == names.end()) throw std::out_of_range(fmt::format("no channel column '{}'", name));
-  return channels[static_cast<std::size_t>(found - names.begin())];
-}
-
 ChannelTable read_channel_csv(const std::filesystem::path& path, const ChannelFileRules& rules) {
   std::ifstream input(path);
   if (!input) throw ChannelFileError(path, 0, "cannot open the file");

@@ -72,8 +72,8 @@ nlohmann::ordered_json channel_criteria(const CriteriaOptions& options) {
   try {
     head = table.names.size() == 1
                ? cr::head_channel_criteria(cr::filtered(first, cfc))
-               : cr::head_channel_criteria(table.column("ax"), table.column("ay"),
-                                           table.column("az"), cfc);
+               : cr::head_channel_criteria(table.channel("ax"), table.channel("ay"),
+                                           table.channel("az"), cfc);
   } catch (const std::invalid_argument& error) {
     throw std::invalid_argument(fmt::format("{}: {}", options.file.string(), error.what()));
   }

@@ -106,10 +106,11 @@ nlohmann::ordered_json simulate(const SimulateOptions& options) {
   if (run.status == "ok") {
     // head CFC 1000 per axis, then the resultant (thesis and J211)
     const cr::Channel linear =
-        cr::filtered_resultant(run.channel("ax"), run.channel("ay"), run.channel("az"),
-                               cr::ChannelFrequencyClass::kCfc1000);
+        cr::filtered_resultant(run.sensors.channel("ax"), run.sensors.channel("ay"),
+                               run.sensors.channel("az"), cr::ChannelFrequencyClass::kCfc1000);
     const cr::Channel alpha =
-        cr::resultant(run.channel("alphax"), run.channel("alphay"), run.channel("alphaz"));
+        cr::resultant(run.sensors.channel("alphax"), run.sensors.channel("alphay"),
+                      run.sensors.channel("alphaz"));
     add_head_criteria(result, cr::head_channel_criteria(linear));
     result["peak_angular_acceleration_radps2"] = cr::peak(alpha).value;
     result["gambit"] = cr::gambit(linear, alpha).value;
@@ -125,16 +126,17 @@ nlohmann::ordered_json simulate(const SimulateOptions& options) {
   result["simulated_s"] = run.simulated_s;
   result["cpu_s"] = process_cpu_s() - cpu_start;
 
-  if (!options.channels_dir.empty() && !run.channels.front().values.empty()) {
+  if (!options.channels_dir.empty() && !run.sensors.channels.front().values.empty()) {
     std::filesystem::create_directories(options.channels_dir);
     // acceleration apart, so `crashsweep criteria head_acceleration.csv` reads it back
-    channels::write_channel_csv(options.channels_dir / "head_acceleration.csv", {"ax", "ay", "az"},
-                                {run.channel("ax"), run.channel("ay"), run.channel("az")});
     channels::write_channel_csv(
-        options.channels_dir / "head_rotation.csv",
-        {"wx", "wy", "wz", "alphax", "alphay", "alphaz"},
-        {run.channel("wx"), run.channel("wy"), run.channel("wz"), run.channel("alphax"),
-         run.channel("alphay"), run.channel("alphaz")});
+        options.channels_dir / "head_acceleration.csv", {"ax", "ay", "az"},
+        {run.sensors.channel("ax"), run.sensors.channel("ay"), run.sensors.channel("az")});
+    channels::write_channel_csv(options.channels_dir / "head_rotation.csv",
+                                {"wx", "wy", "wz", "alphax", "alphay", "alphaz"},
+                                {run.sensors.channel("wx"), run.sensors.channel("wy"),
+                                 run.sensors.channel("wz"), run.sensors.channel("alphax"),
+                                 run.sensors.channel("alphay"), run.sensors.channel("alphaz")});
   }
   return result;
 }

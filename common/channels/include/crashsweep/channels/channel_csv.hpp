@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <crashsweep/criteria/channel.hpp>
+#include <crashsweep/criteria/channel_set.hpp>
 
 namespace crashsweep::channels {
 
@@ -26,14 +27,8 @@ class ChannelFileError : public std::runtime_error {
   std::string reason_;
 };
 
-/// Uniformly sampled columns read from a CSV channel file.
-struct ChannelTable {
-  std::vector<std::string> names;  ///< the data columns in file order (without `time`)
-  std::vector<criteria::Channel> channels;
-
-  /// The channel of column `name`. Throws std::out_of_range if there is none.
-  [[nodiscard]] const criteria::Channel& column(const std::string& name) const;
-};
+/// Uniformly sampled columns read from a CSV channel file (without `time`, in file order).
+using ChannelTable = criteria::ChannelSet;
 
 /// What a channel file must look like.
 struct ChannelFileRules {

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include <crashsweep/criteria/channel.hpp>
+#include <crashsweep/criteria/channel_set.hpp>
 #include <crashsweep/sim/contact_table.hpp>
 
 namespace crashsweep::sim {
@@ -44,17 +44,13 @@ struct HeadModel {
 struct HeadDropResult {
   std::string status = "ok";  ///< "ok" or "diverged"
   std::string message;
-  std::vector<std::string>
-      channel_names;  ///< ax, ay, az (m/s²), wx, wy, wz (rad/s), alphax, alphay, alphaz (rad/s²)
-  std::vector<criteria::Channel> channels;
+  /// ax, ay, az (m/s²), wx, wy, wz (rad/s), alphax, alphay, alphaz (rad/s²)
+  criteria::ChannelSet sensors;
   double impact_speed_mps = 0.0;
   double rebound_speed_mps = 0.0;  ///< upward speed when contact ended (0 if it did not)
   double max_penetration_m = 0.0;
   double contact_duration_s = 0.0;
   double simulated_s = 0.0;
-
-  /// The channel called `name`. Throws std::out_of_range if there is none.
-  [[nodiscard]] const criteria::Channel& channel(const std::string& name) const;
 };
 
 /// Runs one drop on a fresh ODE world with laws from `contacts` (classes "head"/"helmet" against

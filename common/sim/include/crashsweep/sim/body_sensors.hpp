@@ -1,0 +1,49 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <crashsweep/criteria/channel_set.hpp>
+#include <crashsweep/sim/com_sensor.hpp>
+#include <crashsweep/sim/human_body.hpp>
+
+namespace crashsweep::sim {
+
+/// The dummy's instrumentation, sampled every step (10 kHz at the default 0.1 ms), SI units:
+///  - head_ax, head_ay, head_az: head centre-of-mass acceleration in head axes (m/s²);
+///  - head_wx.. head_wz (rad/s) and head_alphax.. head_alphaz (rad/s²), head axes;
+///  - thorax_ax, thorax_ay, thorax_az: thorax centre-of-mass acceleration in thorax axes;
+///  - neck_upper_fx.. neck_upper_mz: load of the head on the neck at the occipital condyles, in
+///    head axes (fz > 0 tension, my > 0 flexion), N and N m; neck_lower_*: load of the neck on the
+///    thorax side at C7-T1, in neck axes, same signs;
+///  - femur_left_n, femur_right_n: axial femur force at the hip (compression > 0), N.
+class BodySensors {
+ public:
+  /// Sensors on `body`, sampled every `step_s` seconds, room for `expected_samples`.
+  BodySensors(const HumanBody& body, double step_s, std::size_t expected_samples);
+
+  /// Call just before stepping the world.
+  void before_step();
+  /// Call just after stepping the world: appends one sample to every channel.
+  void after_step();
+
+  [[nodiscard]] const criteria::ChannelSet& channels() const { return channels_; }
+  [[nodiscard]] criteria::ChannelSet take() { return std::move(channels_); }
+  [[nodiscard]] std::size_t samples() const;
+
+ private:
+  void record(std::size_t first, const Eigen::Vector3d& values);
+
+  const HumanBody& body_;
+  double step_s_;
+  dBodyID head_;
+  dBodyID neck_;
+  dBodyID thorax_;
+  ComSensor head_sensor_;
+  ComSensor thorax_sensor_;
+  std::vector<std::pair<std::string, Eigen::Vector3d>> femur_axes_;  ///< hip joint, hip→knee
+  criteria::ChannelSet channels_;
+};
+
+}  // namespace crashsweep::sim

@@ -1,0 +1,125 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <ode/ode.h>
+
+#include <crashsweep/sim/body_model.hpp>
+#include <crashsweep/sim/ode_world.hpp>
+#include <crashsweep/sim/penalty_contacts.hpp>
+
+namespace crashsweep::sim {
+
+/// The full-face helmet (thesis 6.5.1): a shell fixed to the head, concentric with the head's
+/// contact sphere; its mass is added to the head body (a rigid attachment).
+struct HelmetModel {
+  double mass_kg = 1.4;
+  double radius_m = 0.150;
+};
+
+/// How to build the body in a world.
+struct HumanBodyOptions {
+  std::string posture = "standing";  ///< a posture of the model file
+  bool helmet = false;
+  HelmetModel helmet_model;
+  /// Where the pelvis's local frame sits and how it is turned (about z) before the posture's
+  /// pelvis pitch is applied.
+  Eigen::Vector3d pelvis_origin_m = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;
+  /// The whole body turned forward about y (before the posture's own pelvis pitch), e.g.
+  /// 90° lays a standing body face down.
+  double pitch_rad = 0.0;
+};
+
+/// The largest excursion of any joint beyond its range of motion so far.
+struct RangeExcess {
+  std::string joint;
+  double excess_rad = 0.0;
+};
+
+/// The human body of a BodyModel built in an ODE world: one body per segment (frame at its
+/// centre of mass, axes of the segment's local frame), ball and hinge joints with passive
+/// resistance, one collision shape per segment (and the helmet's). The bodies and joints belong
+/// to the world; the body must not outlive it.
+class HumanBody {
+ public:
+  /// Builds the body in `world` in the given posture. Throws std::out_of_range for an unknown
+  /// posture.
+  HumanBody(OdeWorld& world, const BodyModel& model, const HumanBodyOptions& options);
+  HumanBody(const HumanBody&) = delete;
+  HumanBody& operator=(const HumanBody&) = delete;
+
+  [[nodiscard]] const BodyModel& model() const { return model_; }
+  [[nodiscard]] std::size_t segment_count() const { return bodies_.size(); }
+  /// The ODE body of segment `index` (model order) or by name (std::out_of_range if unknown).
+  [[nodiscard]] dBodyID body(std::size_t index) const { return bodies_.at(index); }
+  [[nodiscard]] dBodyID body(const std::string& segment) const;
+
+  /// The collision shapes: one per segment (model order), then the helmet's if worn; the bare
+  /// head's shape is left out when the helmet is on (the shell encloses it).
+  [[nodiscard]] const std::vector<ContactShape>& contact_shapes() const { return shapes_; }
+  /// The helmet's shape, or nullptr without a helmet.
+  [[nodiscard]] const ContactShape* helmet_shape() const;
+
+  /// Adds every joint's passive moment (spring, stop, damping) to its two bodies and remembers
+  /// it for the neck sensors. Call once per step before stepping the world.
+  void apply_passive_moments();
+
+  /// The joint that went furthest past its range since the body was built (swing and twist
+  /// axes separately), as seen by apply_passive_moments().
+  [[nodiscard]] RangeExcess worst_range_excess() const;
+
+  /// Joint angles (x, y, z) in rad of joint `name` (swing-twist for ball joints, (0, θ, 0) for
+  /// hinges), from the reference posture. Throws std::out_of_range for an unknown joint.
+  [[nodiscard]] Eigen::Vector3d joint_angles_rad(const std::string& name) const;
+  /// The force the joint applied to its child in the last step, in world axes, N.
+  [[nodiscard]] Eigen::Vector3d joint_force_on_child_n(const std::string& name) const;
+  /// The passive moment applied to the child in the last step, in world axes, N m.
+  [[nodiscard]] Eigen::Vector3d joint_moment_on_child_nm(const std::string& name) const;
+
+  /// Gives every segment the same linear velocity (m/s, world) and no spin.
+  void set_velocity(const Eigen::Vector3d& velocity_mps);
+  /// Moves the whole body by `offset_m` (world).
+  void translate(const Eigen::Vector3d& offset_m);
+  /// The lowest point of any collision shape, m (world z).
+  [[nodiscard]] double lowest_point_z_m() const;
+  /// The highest point of any collision shape, m (world z).
+  [[nodiscard]] double highest_point_z_m() const;
+  /// Translational plus rotational kinetic energy of all segments, J.
+  [[nodiscard]] double kinetic_energy_j() const;
+  /// Gravitational potential energy relative to z = 0, J.
+  [[nodiscard]] double potential_energy_j() const;
+  /// Whole-body centre of mass, m (world).
+  [[nodiscard]] Eigen::Vector3d centre_of_mass_m() const;
+  /// Total mass including the helmet, kg.
+  [[nodiscard]] double mass_kg() const;
+
+ private:
+  struct BuiltJoint {
+    std::size_t joint = 0;  ///< index into the model's joints
+    std::size_t parent = 0;
+    std::size_t child = 0;
+    dJointID ode_joint = nullptr;
+    dJointFeedback feedback{};
+    Eigen::Vector3d neutral_rad = Eigen::Vector3d::Zero();
+    Eigen::Vector3d moment_on_child_nm = Eigen::Vector3d::Zero();
+    double max_excess_rad = 0.0;
+  };
+
+  [[nodiscard]] const BuiltJoint& built(const std::string& name) const;
+  [[nodiscard]] Eigen::Matrix3d relative_rotation(const BuiltJoint& joint) const;
+  [[nodiscard]] double shape_extreme_z_m(bool lowest) const;
+
+  BodyModel model_;
+  std::vector<dBodyID> bodies_;
+  std::vector<dGeomID> geoms_;
+  std::vector<ContactShape> shapes_;
+  std::vector<BuiltJoint> joints_;
+  std::size_t helmet_shape_ = static_cast<std::size_t>(-1);
+};
+
+}  // namespace crashsweep::sim

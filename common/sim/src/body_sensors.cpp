@@ -1,0 +1,69 @@
+#include <crashsweep/sim/body_sensors.hpp>
+
+namespace crashsweep::sim {
+
+BodySensors::BodySensors(const HumanBody& body, double step_s, std::size_t expected_samples)
+    : body_(body),
+      step_s_(step_s),
+      head_(body.body("head")),
+      neck_(body.body("neck")),
+      thorax_(body.body("thorax")),
+      head_sensor_(head_),
+      thorax_sensor_(thorax_) {
+  for (const char* side : {"left", "right"}) {
+    const Segment& thigh = body.model().segment(std::string("upper_leg_") + side);
+    const Eigen::Vector3d axis =
+        (thigh.joints_m.at("knee") - thigh.joints_m.at("hip")).normalized();
+    femur_axes_.emplace_back(std::string("hip_") + side, axis);
+  }
+  const std::vector<std::string> names{
+      "head_ax",       "head_ay",       "head_az",       "head_wx",       "head_wy",
+      "head_wz",       "head_alphax",   "head_alphay",   "head_alphaz",   "thorax_ax",
+      "thorax_ay",     "thorax_az",     "neck_upper_fx", "neck_upper_fy", "neck_upper_fz",
+      "neck_upper_mx", "neck_upper_my", "neck_upper_mz", "neck_lower_fx", "neck_lower_fy",
+      "neck_lower_fz", "neck_lower_mx", "neck_lower_my", "neck_lower_mz", "femur_left_n",
+      "femur_right_n"};
+  for (const auto& name : names) {
+    channels_.add(name, step_s, 1.0 / step_s);
+    channels_.channels.back().values.reserve(expected_samples);
+  }
+}
+
+std::size_t BodySensors::samples() const { return channels_.channels.front().values.size(); }
+
+void BodySensors::before_step() {
+  head_sensor_.before();
+  thorax_sensor_.before();
+}
+
+void BodySensors::record(std::size_t first, const Eigen::Vector3d& values) {
+  for (Eigen::Index i = 0; i < 3; ++i)
+    channels_.channels[first + static_cast<std::size_t>(i)].values.push_back(values[i]);
+}
+
+void BodySensors::after_step() {
+  const ComReading head = head_sensor_.after(step_s_);
+  record(0, head.acceleration_mps2);
+  record(3, head.angular_velocity_radps);
+  record(6, head.angular_acceleration_radps2);
+  record(9, thorax_sensor_.after(step_s_).acceleration_mps2);
+
+  // the joint's force and passive moment on the upper body, turned into the load of the upper
+  // body on the one below (tension and flexion positive), in the upper body's axes
+  const Eigen::Matrix3d R_HW = rotation_of(head_).transpose();
+  record(12, -(R_HW * body_.joint_force_on_child_n("neck_upper")));
+  record(15, -(R_HW * body_.joint_moment_on_child_nm("neck_upper")));
+  const Eigen::Matrix3d R_NW = rotation_of(neck_).transpose();
+  record(18, -(R_NW * body_.joint_force_on_child_n("neck_lower")));
+  record(21, -(R_NW * body_.joint_moment_on_child_nm("neck_lower")));
+
+  // the pelvis pushing the femur toward the knee is compression
+  for (std::size_t side = 0; side < femur_axes_.size(); ++side) {
+    const auto& [joint, axis_local] = femur_axes_[side];
+    const dBodyID thigh = body_.body(side == 0 ? "upper_leg_left" : "upper_leg_right");
+    const Eigen::Vector3d axis_W = rotation_of(thigh) * axis_local;
+    channels_.channels[24 + side].values.push_back(body_.joint_force_on_child_n(joint).dot(axis_W));
+  }
+}
+
+}  // namespace crashsweep::sim

@@ -1,0 +1,326 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include <crashsweep/sim/com_sensor.hpp>
+#include <crashsweep/sim/human_body.hpp>
+#include <crashsweep/sim/joint_resistance.hpp>
+
+namespace crashsweep::sim {
+namespace {
+
+void set_rotation(dBodyID body, const Eigen::Matrix3d& R_WB) {
+  dMatrix3 rotation{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) rotation[4 * i + j] = R_WB(i, j);
+  }
+  dBodySetRotation(body, rotation);
+}
+
+// the relative rotation a joint's posture angles stand for
+Eigen::Matrix3d posture_rotation(const Joint& joint, const Eigen::Vector3d& angles_rad) {
+  if (joint.type == Joint::Type::kHinge)
+    return Eigen::AngleAxisd(angles_rad.y(), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return rotation_from_swing_twist(angles_rad);
+}
+
+dGeomID create_shape(dSpaceID space, dBodyID body, const Segment& segment) {
+  const SegmentShape& shape = segment.shape;
+  dGeomID geom = nullptr;
+  Eigen::Vector3d centre_B = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_BG = Eigen::Matrix3d::Identity();
+  switch (shape.kind) {
+    case SegmentShape::Kind::kSphere:
+      geom = dCreateSphere(space, shape.radius_m);
+      centre_B = shape.centre_m - segment.com_m;
+      break;
+    case SegmentShape::Kind::kBox:
+      geom = dCreateBox(space, shape.size_m.x(), shape.size_m.y(), shape.size_m.z());
+      centre_B = shape.centre_m - segment.com_m;
+      break;
+    case SegmentShape::Kind::kCapsule: {
+      const Eigen::Vector3d axis = shape.to_m - shape.from_m;
+      geom = dCreateCapsule(space, shape.radius_m, axis.norm());
+      centre_B = 0.5 * (shape.from_m + shape.to_m) - segment.com_m;
+      // ODE's capsule lies along its own z
+      R_BG = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized())
+                 .toRotationMatrix();
+      break;
+    }
+  }
+  dGeomSetBody(geom, body);
+  dGeomSetOffsetPosition(geom, centre_B.x(), centre_B.y(), centre_B.z());
+  if (shape.kind == SegmentShape::Kind::kCapsule) {
+    dMatrix3 rotation{};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) rotation[4 * i + j] = R_BG(i, j);
+    }
+    dGeomSetOffsetRotation(geom, rotation);
+  }
+  return geom;
+}
+
+}  // namespace
+
+HumanBody::HumanBody(OdeWorld& world, const BodyModel& model, const HumanBodyOptions& options)
+    : model_(model) {
+  const Posture& posture = model_.posture(options.posture);
+  const auto& segments = model_.segments();
+  const auto& joints = model_.joints();
+  const std::size_t root = model_.segment_index(model_.root());
+
+  // the reference posture: every local frame parallel, turned by the yaw, segments meeting at
+  // their joints; joints are attached here so that their zero is the reference posture
+  const Eigen::Matrix3d R_yaw =
+      Eigen::AngleAxisd(options.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::vector<Eigen::Vector3d> origin_m(segments.size(), Eigen::Vector3d::Zero());
+  std::vector<Eigen::Matrix3d> R_W(segments.size(), R_yaw);
+  origin_m[root] = options.pelvis_origin_m;
+  std::vector<std::size_t> parent_index(joints.size());
+  std::vector<std::size_t> child_index(joints.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    parent_index[j] = model_.segment_index(joints[j].parent);
+    child_index[j] = model_.segment_index(joints[j].child);
+    origin_m[child_index[j]] =
+        origin_m[parent_index[j]] + R_yaw * (joints[j].parent_point_m - joints[j].child_point_m);
+  }
+
+  // one body per segment, frame at its centre of mass
+  bodies_.reserve(segments.size());
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const Segment& segment = segments[s];
+    dBodyID body = dBodyCreate(world.world());
+    dMass mass;
+    const Eigen::Matrix3d& inertia = segment.inertia_kgm2;
+    dMassSetParameters(&mass, segment.mass_kg, 0, 0, 0, inertia(0, 0), inertia(1, 1), inertia(2, 2),
+                       inertia(0, 1), inertia(0, 2), inertia(1, 2));
+    if (options.helmet && segment.contact_class == "head") {
+      // a thin spherical shell about the head's centre of mass: I = 2/3 m r²
+      const double shell = 2.0 / 3.0 * options.helmet_model.mass_kg *
+                           options.helmet_model.radius_m * options.helmet_model.radius_m;
+      dMass helmet;
+      dMassSetParameters(&helmet, options.helmet_model.mass_kg, 0, 0, 0, shell, shell, shell, 0, 0,
+                         0);
+      dMassAdd(&mass, &helmet);
+    }
+    dBodySetMass(body, &mass);
+    const Eigen::Vector3d position = origin_m[s] + R_yaw * segment.com_m;
+    dBodySetPosition(body, position.x(), position.y(), position.z());
+    set_rotation(body, R_yaw);
+    bodies_.push_back(body);
+
+    const dGeomID geom = create_shape(world.space(), body, segment);
+    geoms_.push_back(geom);
+    shapes_.push_back(ContactShape{geom, body, segment.contact_class, segment.name,
+                                   segment.shape.half_thickness_m()});
+  }
+  if (options.helmet) {
+    const std::size_t head = model_.segment_index("head");
+    dGeomID shell = dCreateSphere(world.space(), options.helmet_model.radius_m);
+    dGeomSetBody(shell, bodies_[head]);
+    geoms_.push_back(shell);
+    // the head inside the shell touches nothing directly
+    shapes_.erase(shapes_.begin() + static_cast<std::ptrdiff_t>(head));
+    shapes_.push_back(
+        ContactShape{shell, bodies_[head], "helmet", "helmet", options.helmet_model.radius_m});
+    helmet_shape_ = shapes_.size() - 1;
+  }
+
+  // joints at the reference posture
+  joints_.reserve(joints.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    BuiltJoint& built = joints_.emplace_back();
+    built.joint = j;
+    built.parent = parent_index[j];
+    built.child = child_index[j];
+    const Eigen::Vector3d anchor = origin_m[built.parent] + R_yaw * joints[j].parent_point_m;
+    if (joints[j].type == Joint::Type::kHinge) {
+      built.ode_joint = dJointCreateHinge(world.world(), nullptr);
+      dJointAttach(built.ode_joint, bodies_[built.parent], bodies_[built.child]);
+      dJointSetHingeAnchor(built.ode_joint, anchor.x(), anchor.y(), anchor.z());
+      const Eigen::Vector3d axis = R_yaw * Eigen::Vector3d::UnitY();
+      dJointSetHingeAxis(built.ode_joint, axis.x(), axis.y(), axis.z());
+    } else {
+      built.ode_joint = dJointCreateBall(world.world(), nullptr);
+      dJointAttach(built.ode_joint, bodies_[built.parent], bodies_[built.child]);
+      dJointSetBallAnchor(built.ode_joint, anchor.x(), anchor.y(), anchor.z());
+    }
+    dJointSetFeedback(built.ode_joint, &built.feedback);
+  }
+
+  // the posture: the same tree walked again with the joint angles; the soft springs hold it
+  R_W[root] = R_yaw * Eigen::AngleAxisd(options.pitch_rad + posture.pelvis_pitch_rad,
+                                        Eigen::Vector3d::UnitY())
+                          .toRotationMatrix();
+  for (BuiltJoint& built : joints_) {
+    const Joint& joint = joints[built.joint];
+    const auto found = posture.angles_rad.find(joint.name);
+    built.neutral_rad = found == posture.angles_rad.end() ? Eigen::Vector3d::Zero() : found->second;
+    R_W[built.child] = R_W[built.parent] * posture_rotation(joint, built.neutral_rad);
+    origin_m[built.child] = origin_m[built.parent] + R_W[built.parent] * joint.parent_point_m -
+                            R_W[built.child] * joint.child_point_m;
+  }
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const Eigen::Vector3d position = origin_m[s] + R_W[s] * segments[s].com_m;
+    dBodySetPosition(bodies_[s], position.x(), position.y(), position.z());
+    set_rotation(bodies_[s], R_W[s]);
+  }
+}
+
+dBodyID HumanBody::body(const std::string& segment) const {
+  return bodies_.at(model_.segment_index(segment));
+}
+
+const ContactShape* HumanBody::helmet_shape() const {
+  return helmet_shape_ < shapes_.size() ? &shapes_[helmet_shape_] : nullptr;
+}
+
+const HumanBody::BuiltJoint& HumanBody::built(const std::string& name) const {
+  for (const auto& joint : joints_) {
+    if (model_.joints()[joint.joint].name == name) return joint;
+  }
+  throw std::out_of_range("no body joint " + name);
+}
+
+Eigen::Matrix3d HumanBody::relative_rotation(const BuiltJoint& joint) const {
+  return rotation_of(bodies_[joint.parent]).transpose() * rotation_of(bodies_[joint.child]);
+}
+
+void HumanBody::apply_passive_moments() {
+  for (BuiltJoint& built : joints_) {
+    const Joint& joint = model_.joints()[built.joint];
+    const dBodyID parent = bodies_[built.parent];
+    const dBodyID child = bodies_[built.child];
+    const Eigen::Matrix3d R_WP = rotation_of(parent);
+    const Eigen::Matrix3d R_PC = R_WP.transpose() * rotation_of(child);
+    const Eigen::Vector3d angles = swing_twist_angles(R_PC);
+    const Eigen::Vector3d spin_P = R_WP.transpose() * (vector_of(dBodyGetAngularVel(child)) -
+                                                       vector_of(dBodyGetAngularVel(parent)));
+    const Eigen::Vector3d twist_axis = R_PC.col(2);
+
+    // swing about the parent's y (and x for a ball), twist about the child's long axis
+    Eigen::Vector3d moment_P =
+        passive_axis_moment_nm(joint, 1, angles.y(), spin_P.y(), built.neutral_rad.y()) *
+        Eigen::Vector3d::UnitY();
+    if (joint.type == Joint::Type::kBall) {
+      moment_P += passive_axis_moment_nm(joint, 0, angles.x(), spin_P.x(), built.neutral_rad.x()) *
+                  Eigen::Vector3d::UnitX();
+      moment_P += passive_axis_moment_nm(joint, 2, angles.z(), spin_P.dot(twist_axis),
+                                         built.neutral_rad.z()) *
+                  twist_axis;
+    }
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      if (joint.type == Joint::Type::kHinge && axis != 1) continue;
+      const double angle = angles[static_cast<Eigen::Index>(axis)];
+      const AxisRange& range = joint.range[axis];
+      built.max_excess_rad =
+          std::max({built.max_excess_rad, angle - range.max_rad, range.min_rad - angle});
+    }
+    built.moment_on_child_nm = R_WP * moment_P;
+    const Eigen::Vector3d& moment = built.moment_on_child_nm;
+    dBodyAddTorque(child, moment.x(), moment.y(), moment.z());
+    dBodyAddTorque(parent, -moment.x(), -moment.y(), -moment.z());
+  }
+}
+
+RangeExcess HumanBody::worst_range_excess() const {
+  RangeExcess worst;
+  for (const auto& joint : joints_) {
+    if (joint.max_excess_rad > worst.excess_rad)
+      worst = RangeExcess{model_.joints()[joint.joint].name, joint.max_excess_rad};
+  }
+  return worst;
+}
+
+Eigen::Vector3d HumanBody::joint_angles_rad(const std::string& name) const {
+  return swing_twist_angles(relative_rotation(built(name)));
+}
+
+Eigen::Vector3d HumanBody::joint_force_on_child_n(const std::string& name) const {
+  return vector_of(built(name).feedback.f2);
+}
+
+Eigen::Vector3d HumanBody::joint_moment_on_child_nm(const std::string& name) const {
+  return built(name).moment_on_child_nm;
+}
+
+void HumanBody::set_velocity(const Eigen::Vector3d& velocity_mps) {
+  for (dBodyID body : bodies_) {
+    dBodySetLinearVel(body, velocity_mps.x(), velocity_mps.y(), velocity_mps.z());
+    dBodySetAngularVel(body, 0.0, 0.0, 0.0);
+  }
+}
+
+void HumanBody::translate(const Eigen::Vector3d& offset_m) {
+  for (dBodyID body : bodies_) {
+    const Eigen::Vector3d position = vector_of(dBodyGetPosition(body)) + offset_m;
+    dBodySetPosition(body, position.x(), position.y(), position.z());
+  }
+}
+
+double HumanBody::shape_extreme_z_m(bool lowest) const {
+  double extreme =
+      lowest ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  for (const auto& shape : shapes_) {
+    dReal box[6];
+    dGeomGetAABB(shape.geom, box);
+    extreme = lowest ? std::min(extreme, box[4]) : std::max(extreme, box[5]);
+  }
+  return extreme;
+}
+
+double HumanBody::lowest_point_z_m() const { return shape_extreme_z_m(true); }
+double HumanBody::highest_point_z_m() const { return shape_extreme_z_m(false); }
+
+double HumanBody::kinetic_energy_j() const {
+  double energy = 0.0;
+  for (dBodyID body : bodies_) {
+    dMass mass;
+    dBodyGetMass(body, &mass);
+    const Eigen::Vector3d velocity = vector_of(dBodyGetLinearVel(body));
+    const Eigen::Matrix3d R_WB = rotation_of(body);
+    const Eigen::Vector3d spin_B = R_WB.transpose() * vector_of(dBodyGetAngularVel(body));
+    Eigen::Matrix3d inertia;
+    inertia << mass.I[0], mass.I[1], mass.I[2], mass.I[4], mass.I[5], mass.I[6], mass.I[8],
+        mass.I[9], mass.I[10];
+    energy += 0.5 * mass.mass * velocity.squaredNorm() + 0.5 * spin_B.dot(inertia * spin_B);
+  }
+  return energy;
+}
+
+double HumanBody::potential_energy_j() const {
+  double energy = 0.0;
+  for (dBodyID body : bodies_) {
+    dMass mass;
+    dBodyGetMass(body, &mass);
+    energy += mass.mass * kGravity_mps2 * dBodyGetPosition(body)[2];
+  }
+  return energy;
+}
+
+Eigen::Vector3d HumanBody::centre_of_mass_m() const {
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  double total = 0.0;
+  for (dBodyID body : bodies_) {
+    dMass mass;
+    dBodyGetMass(body, &mass);
+    moment += mass.mass * vector_of(dBodyGetPosition(body));
+    total += mass.mass;
+  }
+  return moment / total;
+}
+
+double HumanBody::mass_kg() const {
+  double total = 0.0;
+  for (dBodyID body : bodies_) {
+    dMass mass;
+    dBodyGetMass(body, &mass);
+    total += mass.mass;
+  }
+  return total;
+}
+
+}  // namespace crashsweep::sim

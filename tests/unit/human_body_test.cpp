@@ -1,0 +1,272 @@
+// The body assembled on ODE: static loads against the weights they carry, joints that stop a
+// slammed limb, the helmet's interference, and whole-body falls that are reproducible and
+// converge with the step.
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include <crashsweep/criteria/head_channel.hpp>
+#include <crashsweep/criteria/resultant.hpp>
+#include <crashsweep/sim/body_fall.hpp>
+#include <crashsweep/sim/body_sensors.hpp>
+#include <crashsweep/sim/com_sensor.hpp>
+#include <crashsweep/sim/human_body.hpp>
+
+namespace crashsweep::sim {
+namespace {
+
+namespace cr = crashsweep::criteria;
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+const BodyModel& shipped_body() {
+  static const BodyModel body = BodyModel::load(model_data_dir() / "body_50th_male.toml");
+  return body;
+}
+
+const ContactTable& shipped_laws() {
+  static const ContactTable laws = ContactTable::load(model_data_dir() / "contact_laws.toml");
+  return laws;
+}
+
+// runs `steps` steps of the body alone (no contacts), calling `each` after every step
+template <typename Each>
+void run(OdeWorld& ode, HumanBody& body, int steps, Each each) {
+  for (int n = 0; n < steps; ++n) {
+    body.apply_passive_moments();
+    ode.step(1e-4);
+    each();
+  }
+}
+
+// throws the segments `moving` as one rigid piece about the point `pivot_m` at `spin_radps`
+// (world axes), so the joints inside the piece see no shock and the joint at the pivot sees all
+void swing(HumanBody& body, const std::vector<std::string>& moving, const Eigen::Vector3d& pivot_m,
+           const Eigen::Vector3d& spin_radps) {
+  for (const auto& name : moving) {
+    const dBodyID one = body.body(name);
+    const Eigen::Vector3d velocity = spin_radps.cross(vector_of(dBodyGetPosition(one)) - pivot_m);
+    dBodySetLinearVel(one, velocity.x(), velocity.y(), velocity.z());
+    dBodySetAngularVel(one, spin_radps.x(), spin_radps.y(), spin_radps.z());
+  }
+}
+
+// where joint `name` is, in world coordinates
+Eigen::Vector3d joint_position(const HumanBody& body, const std::string& name) {
+  const Joint& joint = body.model().joint(name);
+  const dBodyID parent = body.body(joint.parent);
+  const Segment& segment = body.model().segment(joint.parent);
+  return vector_of(dBodyGetPosition(parent)) +
+         rotation_of(parent) * (joint.parent_point_m - segment.com_m);
+}
+
+TEST(HumanBody, StandingPostureHasTheStatureOfA50thMale) {
+  OdeWorld ode;
+  const HumanBody body(ode, shipped_body(), HumanBodyOptions{});
+  const double stature = body.highest_point_z_m() - body.lowest_point_z_m();
+  EXPECT_GT(stature, 1.70);
+  EXPECT_LT(stature, 1.80);
+  EXPECT_NEAR(body.mass_kg(), 76.59, 0.01);
+  // symmetric about the sagittal plane
+  EXPECT_NEAR(body.centre_of_mass_m().y(), 0.0, 1e-12);
+  // every posture joint angle reads back as built
+  OdeWorld other;
+  HumanBodyOptions riding;
+  riding.posture = "riding";
+  const HumanBody rider(other, shipped_body(), riding);
+  EXPECT_NEAR(rider.joint_angles_rad("knee_left").y(), 105 * kDegree, 1e-9);
+  EXPECT_NEAR(rider.joint_angles_rad("hip_right").x(), -10 * kDegree, 1e-9);
+  EXPECT_NEAR(rider.joint_angles_rad("hip_left").y(), -92 * kDegree, 1e-9);
+}
+
+TEST(HumanBody, HangingByTheHeadTheSensorsReadTheWeightsTheyCarry) {
+  // a body hung by the head is a stable chain: held still, with extra joint damping so it
+  // settles quickly, every joint carries the weight below it
+  BodyModel model = shipped_body();
+  model.set_joint_damping(5.0);
+  OdeWorld ode;
+  HumanBody body(ode, model, HumanBodyOptions{});
+  dJointID hold = dJointCreateFixed(ode.world(), nullptr);
+  dJointAttach(hold, body.body("head"), nullptr);
+  dJointSetFixed(hold);
+  BodySensors sensors(body, 1e-4, 20000);
+  for (int n = 0; n < 20000; ++n) {
+    sensors.before_step();
+    body.apply_passive_moments();
+    ode.step(1e-4);
+    sensors.after_step();
+  }
+  const auto last = [&](const char* name) {
+    return sensors.channels().channel(name).values.back();
+  };
+  const double g = kGravity_mps2;
+  const double below_head = (model.total_mass_kg() - model.segment("head").mass_kg) * g;
+  const double below_neck = below_head - model.segment("neck").mass_kg * g;
+  // the upper neck in tension (positive) with the weight of everything below the head
+  const Eigen::Vector3d upper(last("neck_upper_fx"), last("neck_upper_fy"), last("neck_upper_fz"));
+  EXPECT_NEAR(upper.norm(), below_head, 0.005 * below_head);
+  EXPECT_GT(last("neck_upper_fz"), 0.95 * below_head);
+  const Eigen::Vector3d lower(last("neck_lower_fx"), last("neck_lower_fy"), last("neck_lower_fz"));
+  EXPECT_NEAR(lower.norm(), below_neck, 0.005 * below_neck);
+  // each hanging leg pulls on its hip: femur tension (negative) of the leg's weight
+  const double leg =
+      (model.segment("upper_leg_left").mass_kg + model.segment("lower_leg_left").mass_kg +
+       model.segment("foot_left").mass_kg) *
+      g;
+  EXPECT_NEAR(last("femur_left_n"), -leg, 0.02 * leg);
+  EXPECT_NEAR(last("femur_right_n"), -leg, 0.02 * leg);
+  // the held head and the hanging thorax are at rest: their accelerometers read 1 g up
+  const Eigen::Vector3d thorax(last("thorax_ax"), last("thorax_ay"), last("thorax_az"));
+  EXPECT_NEAR(thorax.norm(), g, 1e-2);
+  const Eigen::Vector3d head(last("head_ax"), last("head_ay"), last("head_az"));
+  EXPECT_NEAR(head.norm(), g, 1e-6);
+  EXPECT_NEAR(head.z(), g, 1e-6);
+}
+
+TEST(HumanBody, ASlammedLimbStopsWithinAFewDegreesOfItsRange) {
+  struct Slam {
+    const char* joint;
+    std::vector<std::string> moving;
+    Eigen::Vector3d spin_radps;  // world axes, standing and facing +x
+  };
+  // each limb thrown about its joint at 15 rad/s into the end of its range: the forearm into
+  // full extension, the shank and the whole leg into hyperextension, the head into flexion
+  const std::vector<Slam> slams{
+      {"elbow_left", {"lower_arm_left"}, {0, 15, 0}},
+      {"knee_right", {"lower_leg_right", "foot_right"}, {0, -15, 0}},
+      {"hip_left", {"upper_leg_left", "lower_leg_left", "foot_left"}, {0, 15, 0}},
+      {"neck_upper", {"head"}, {0, 15, 0}}};
+  for (const Slam& slam : slams) {
+    OdeWorld ode;
+    dWorldSetGravity(ode.world(), 0, 0, 0);
+    HumanBody body(ode, shipped_body(), HumanBodyOptions{});
+    swing(body, slam.moving, joint_position(body, slam.joint), slam.spin_radps);
+    const AxisRange& range = shipped_body().joint(slam.joint).range[1];
+    double furthest = 0.0;
+    run(ode, body, 3000, [&] {
+      const double angle = body.joint_angles_rad(slam.joint).y();
+      furthest = std::max({furthest, angle - range.max_rad, range.min_rad - angle});
+    });
+    EXPECT_GT(furthest, 0.0) << slam.joint << " never reached its stop";
+    EXPECT_LT(furthest, 5.0 * kDegree) << slam.joint;
+    EXPECT_GE(body.worst_range_excess().excess_rad, furthest - 1e-12) << slam.joint;
+  }
+}
+
+TEST(HumanBody, TheHelmetMeetsTheChestBeforeTheNeckMeetsItsStops) {
+  // head and neck whipped forward about C7-T1 in zero gravity, with and without the helmet
+  double flexion[2] = {0.0, 0.0};
+  for (int helmet = 0; helmet < 2; ++helmet) {
+    OdeWorld ode;
+    dWorldSetGravity(ode.world(), 0, 0, 0);
+    HumanBodyOptions options;
+    options.helmet = helmet == 1;
+    HumanBody body(ode, shipped_body(), options);
+    PenaltyContacts penalty(shipped_laws());
+    const dGeomID far_road = dCreatePlane(ode.space(), 0, 0, 1, -10.0);
+    add_body_contacts(penalty, body, penalty.add_shape({far_road, nullptr, "road", "road", 0.0}));
+    swing(body, {"head", "neck"}, joint_position(body, "neck_lower"), {0, 15, 0});
+    for (int n = 0; n < 3000; ++n) {
+      body.apply_passive_moments();
+      penalty.apply(n * 1e-4, 1e-4);
+      ode.step(1e-4);
+      flexion[helmet] = std::max(flexion[helmet], body.joint_angles_rad("neck_upper").y() +
+                                                      body.joint_angles_rad("neck_lower").y());
+    }
+    if (helmet == 1) {
+      bool chest = false;
+      for (const ContactEvent& event : penalty.log())
+        chest = chest || (event.a == "helmet" && event.b == "thorax");
+      EXPECT_TRUE(chest);
+    }
+  }
+  // bare, the neck flexes to its stops (60°); the helmet stops it well before
+  EXPECT_GT(flexion[0], 58 * kDegree);
+  EXPECT_LT(flexion[1], flexion[0] - 10 * kDegree);
+}
+
+TEST(BodyFall, FaceDownFallEndsAtRestWithNoJointFarPastItsRange) {
+  const BodyFallResult fall = run_body_fall(BodyFallCase{}, shipped_body(), shipped_laws());
+  ASSERT_EQ(fall.status, "ok") << fall.message;
+  EXPECT_EQ(fall.steps, 10000U);
+  // from 0.5 m the feet and knees lead (the standing body leans on its toes when turned)
+  EXPECT_FALSE(fall.first_road_contact.empty());
+  // energy goes into the contacts and joints: at rest on the road, lying flat
+  const double lying_j = shipped_body().total_mass_kg() * kGravity_mps2 * 0.15;
+  EXPECT_LT(fall.final_energy_j, lying_j);
+  EXPECT_LT(fall.final_energy_j, fall.initial_energy_j);
+  EXPECT_LT(fall.worst_range_excess.excess_rad, 6 * kDegree) << fall.worst_range_excess.joint;
+  EXPECT_LT(fall.max_penetration_m, 0.05);
+  // every sensor channel has a sample per step
+  for (const auto& channel : fall.sensors.channels) EXPECT_EQ(channel.values.size(), fall.steps);
+}
+
+TEST(BodyFall, TwoRunsAreBitIdentical) {
+  BodyFallCase fall;
+  fall.duration_s = 0.5;
+  fall.helmet = true;
+  fall.roll_deg = 30;
+  const BodyFallResult first = run_body_fall(fall, shipped_body(), shipped_laws());
+  const BodyFallResult second = run_body_fall(fall, shipped_body(), shipped_laws());
+  ASSERT_EQ(first.sensors.channels.size(), second.sensors.channels.size());
+  for (std::size_t i = 0; i < first.sensors.channels.size(); ++i) {
+    EXPECT_EQ(first.sensors.channels[i].values, second.sensors.channels[i].values)
+        << first.sensors.names[i];
+  }
+  EXPECT_EQ(first.contacts.size(), second.contacts.size());
+}
+
+// the head criteria of a fall that must end "ok"
+cr::HeadChannelCriteria head_criteria_of(const BodyFallCase& fall) {
+  const BodyFallResult run = run_body_fall(fall, shipped_body(), shipped_laws());
+  EXPECT_EQ(run.status, "ok") << run.message;
+  return cr::head_channel_criteria(run.sensors.channel("head_ax"), run.sensors.channel("head_ay"),
+                                   run.sensors.channel("head_az"),
+                                   cr::ChannelFrequencyClass::kCfc1000);
+}
+
+TEST(BodyFall, HalvingTheStepChangesTheHeadPeakByUnderThreePercent) {
+  BodyFallCase fall;
+  fall.duration_s = 0.6;
+  const double coarse = head_criteria_of(fall).peak_g;
+  fall.step_s = 5e-5;
+  const double fine = head_criteria_of(fall).peak_g;
+  EXPECT_GT(coarse, 50.0);
+  EXPECT_LT(std::abs(coarse - fine) / fine, 0.03) << coarse << " g vs " << fine << " g";
+}
+
+TEST(BodyFall, TheHelmetLowersTheHeadImpact) {
+  BodyFallCase fall;
+  fall.duration_s = 0.6;
+  const double bare = head_criteria_of(fall).hic15.value;
+  fall.helmet = true;
+  const double helmet = head_criteria_of(fall).hic15.value;
+  EXPECT_LT(helmet, 0.5 * bare);
+}
+
+TEST(BodyFall, DivergenceIsAStatusAndInvalidCasesAreRefused) {
+  // a road softer than anything can hold: the body sinks through and the case says so
+  ContactTable soft = shipped_laws();
+  ContactLaw mush;
+  mush.stiffness = 10.0;
+  mush.exponent = 1.0;
+  for (const char* cls : {"flesh", "thorax", "head"}) soft.set(cls, "road", mush);
+  BodyFallCase fall;
+  fall.duration_s = 1.0;
+  const BodyFallResult sunk = run_body_fall(fall, shipped_body(), soft);
+  EXPECT_EQ(sunk.status, "diverged");
+  EXPECT_NE(sunk.message.find("penetrates road"), std::string::npos) << sunk.message;
+  EXPECT_LT(sunk.steps, 10000U);
+
+  fall.step_s = 1e-3;
+  EXPECT_THROW((void)run_body_fall(fall, shipped_body(), shipped_laws()), std::invalid_argument);
+  fall = BodyFallCase{};
+  fall.joint_damping_nms_per_rad = -1.0;
+  EXPECT_THROW((void)run_body_fall(fall, shipped_body(), shipped_laws()), std::invalid_argument);
+  fall = BodyFallCase{};
+  fall.posture = "kneeling";
+  EXPECT_THROW((void)run_body_fall(fall, shipped_body(), shipped_laws()), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace crashsweep::sim
