@@ -12,9 +12,12 @@ add_executable(crashsweep_unit_tests
   unit/contact_law_test.cpp
   unit/head_drop_test.cpp
   unit/body_model_test.cpp
-  unit/human_body_test.cpp)
+  unit/human_body_test.cpp
+  unit/crash_test.cpp)
 # the window helper is private to the criteria library; its test reaches in
 target_include_directories(crashsweep_unit_tests PRIVATE support ${PROJECT_SOURCE_DIR}/common/criteria/src)
+# the crash tests run fewer random cases under the sanitizers (each case is far slower there)
+target_compile_definitions(crashsweep_unit_tests PRIVATE $<$<BOOL:${CRASHSWEEP_SANITIZE}>:CRASHSWEEP_SANITIZED_BUILD>)
 target_link_libraries(crashsweep_unit_tests PRIVATE crashsweep_criteria crashsweep_channels crashsweep_sim fmt::fmt GTest::gtest_main)
 crashsweep_apply_warnings(crashsweep_unit_tests)
 gtest_discover_tests(crashsweep_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

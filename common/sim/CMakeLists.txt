@@ -10,6 +10,11 @@ add_library(crashsweep_sim STATIC
   src/human_body.cpp
   src/body_sensors.cpp
   src/body_fall.cpp
+  src/rigid_part.cpp
+  src/vehicle_model.cpp
+  src/ptw_model.cpp
+  src/crash_report.cpp
+  src/crash_run.cpp
   src/head_drop.cpp)
 target_include_directories(crashsweep_sim PUBLIC include)
 target_compile_definitions(crashsweep_sim PRIVATE CRASHSWEEP_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -116,7 +116,7 @@ TEST(BodyModel, ThesisTyposAndCorruptionsAreRefusedNamingSegmentAndField) {
   message = refusal(dir, with("parent = \"neck\"", "parent = \"collar\""));
   EXPECT_NE(message.find("joint neck_upper: parent: no segment 'collar'"), std::string::npos)
       << message;
-  message = refusal(dir, with("knee = [105]", "knee = [150]"));
+  message = refusal(dir, with("knee = [120]", "knee = [150]"));
   EXPECT_NE(message.find("posture riding: knee: y angle 150.0° is outside"), std::string::npos)
       << message;
   message = refusal(dir, with("y_deg = [-5, 135]", "y_deg = [135, -5]"));
@@ -183,6 +183,31 @@ TEST(JointAngles, SwingTwistRoundTripsAndReadsSingleAxes) {
   const Eigen::Matrix3d about_x =
       Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitX()).toRotationMatrix();
   EXPECT_NEAR(swing_twist_angles(about_x).x(), -angle, 1e-12);
+}
+
+TEST(JointAngles, RatesAndTorqueAreTheExactKinematicsOfTheAngles) {
+  // the angle rates against finite differences of the angles, and the torque's power against
+  // the moments' power, at random orientations up to 150° of swing
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> swing(-1.8, 1.8);
+  std::uniform_real_distribution<double> twist(-2.5, 2.5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int checked = 0;
+  while (checked < 300) {
+    const Eigen::Vector3d angles(swing(random), swing(random), twist(random));
+    if (std::hypot(angles.x(), angles.y()) > 150 * kDegree) continue;
+    const Eigen::Matrix3d R_PC = rotation_from_swing_twist(angles);
+    const SwingTwistKinematics kinematics = swing_twist_kinematics(R_PC);
+    const Eigen::Vector3d spin(unit(random), unit(random), unit(random));
+    const double h = 1e-7;
+    const Eigen::Matrix3d turned =
+        Eigen::AngleAxisd(h * spin.norm(), spin.normalized()).toRotationMatrix() * R_PC;
+    const Eigen::Vector3d numeric = (swing_twist_angles(turned) - angles) / h;
+    EXPECT_NEAR((numeric - kinematics.rates(spin)).norm(), 0.0, 1e-5) << angles.transpose();
+    const Eigen::Vector3d moments(unit(random), unit(random), unit(random));
+    EXPECT_NEAR(kinematics.torque(moments).dot(spin), moments.dot(kinematics.rates(spin)), 1e-12);
+    ++checked;
+  }
 }
 
 TEST(JointResistance, SoftInsideSteepBeyondAndContinuousAtTheLimit) {

@@ -74,8 +74,8 @@ TEST(HumanBody, StandingPostureHasTheStatureOfA50thMale) {
   HumanBodyOptions riding;
   riding.posture = "riding";
   const HumanBody rider(other, shipped_body(), riding);
-  EXPECT_NEAR(rider.joint_angles_rad("knee_left").y(), 105 * kDegree, 1e-9);
-  EXPECT_NEAR(rider.joint_angles_rad("hip_right").x(), -10 * kDegree, 1e-9);
+  EXPECT_NEAR(rider.joint_angles_rad("knee_left").y(), 120 * kDegree, 1e-9);
+  EXPECT_NEAR(rider.joint_angles_rad("hip_right").x(), -20 * kDegree, 1e-9);
   EXPECT_NEAR(rider.joint_angles_rad("hip_left").y(), -92 * kDegree, 1e-9);
 }
 
@@ -94,7 +94,7 @@ TEST(HumanBody, HangingByTheHeadTheSensorsReadTheWeightsTheyCarry) {
     sensors.before_step();
     body.apply_passive_moments();
     ode.step(1e-4);
-    sensors.after_step();
+    sensors.after_step(1e-4);
   }
   const auto last = [&](const char* name) {
     return sensors.channels().channel(name).values.back();

@@ -63,7 +63,8 @@ void add_body_contacts(PenaltyContacts& penalty, const HumanBody& body, std::siz
   }
   // the shell meets the shoulders and chest before the neck reaches its stops (thesis 6.5.1)
   if (helmet != static_cast<std::size_t>(-1)) {
-    for (const std::size_t other : thorax_and_arms) penalty.add_pair(helmet, other);
+    for (const std::size_t other : thorax_and_arms)
+      penalty.add_pair(helmet, other, PenaltyContacts::PairRole::kSelf);
   }
 }
 
@@ -123,7 +124,7 @@ BodyFallResult run_body_fall(const BodyFallCase& fall, const BodyModel& model,
       break;
     }
     ode.step(fall.step_s);
-    sensors.after_step();
+    sensors.after_step(fall.step_s);
     result.steps = n + 1;
 
     if ((n + 1) % kCheckInterval == 0 || n + 1 == steps) {

@@ -2,9 +2,9 @@
 
 namespace crashsweep::sim {
 
-BodySensors::BodySensors(const HumanBody& body, double step_s, std::size_t expected_samples)
+BodySensors::BodySensors(const HumanBody& body, double sample_interval_s,
+                         std::size_t expected_samples)
     : body_(body),
-      step_s_(step_s),
       head_(body.body("head")),
       neck_(body.body("neck")),
       thorax_(body.body("thorax")),
@@ -24,7 +24,7 @@ BodySensors::BodySensors(const HumanBody& body, double step_s, std::size_t expec
       "neck_lower_fz", "neck_lower_mx", "neck_lower_my", "neck_lower_mz", "femur_left_n",
       "femur_right_n"};
   for (const auto& name : names) {
-    channels_.add(name, step_s, 1.0 / step_s);
+    channels_.add(name, sample_interval_s, 1.0 / sample_interval_s);
     channels_.channels.back().values.reserve(expected_samples);
   }
 }
@@ -36,33 +36,36 @@ void BodySensors::before_step() {
   thorax_sensor_.before();
 }
 
-void BodySensors::record(std::size_t first, const Eigen::Vector3d& values) {
-  for (Eigen::Index i = 0; i < 3; ++i)
-    channels_.channels[first + static_cast<std::size_t>(i)].values.push_back(values[i]);
+void BodySensors::record(std::size_t first, const Eigen::Vector3d& values, std::size_t samples) {
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    auto& channel = channels_.channels[first + static_cast<std::size_t>(i)].values;
+    channel.insert(channel.end(), samples, values[i]);
+  }
 }
 
-void BodySensors::after_step() {
-  const ComReading head = head_sensor_.after(step_s_);
-  record(0, head.acceleration_mps2);
-  record(3, head.angular_velocity_radps);
-  record(6, head.angular_acceleration_radps2);
-  record(9, thorax_sensor_.after(step_s_).acceleration_mps2);
+void BodySensors::after_step(double step_s, std::size_t samples) {
+  const ComReading head = head_sensor_.after(step_s);
+  record(0, head.acceleration_mps2, samples);
+  record(3, head.angular_velocity_radps, samples);
+  record(6, head.angular_acceleration_radps2, samples);
+  record(9, thorax_sensor_.after(step_s).acceleration_mps2, samples);
 
   // the joint's force and passive moment on the upper body, turned into the load of the upper
   // body on the one below (tension and flexion positive), in the upper body's axes
   const Eigen::Matrix3d R_HW = rotation_of(head_).transpose();
-  record(12, -(R_HW * body_.joint_force_on_child_n("neck_upper")));
-  record(15, -(R_HW * body_.joint_moment_on_child_nm("neck_upper")));
+  record(12, -(R_HW * body_.joint_force_on_child_n("neck_upper")), samples);
+  record(15, -(R_HW * body_.joint_moment_on_child_nm("neck_upper")), samples);
   const Eigen::Matrix3d R_NW = rotation_of(neck_).transpose();
-  record(18, -(R_NW * body_.joint_force_on_child_n("neck_lower")));
-  record(21, -(R_NW * body_.joint_moment_on_child_nm("neck_lower")));
+  record(18, -(R_NW * body_.joint_force_on_child_n("neck_lower")), samples);
+  record(21, -(R_NW * body_.joint_moment_on_child_nm("neck_lower")), samples);
 
   // the pelvis pushing the femur toward the knee is compression
   for (std::size_t side = 0; side < femur_axes_.size(); ++side) {
     const auto& [joint, axis_local] = femur_axes_[side];
     const dBodyID thigh = body_.body(side == 0 ? "upper_leg_left" : "upper_leg_right");
     const Eigen::Vector3d axis_W = rotation_of(thigh) * axis_local;
-    channels_.channels[24 + side].values.push_back(body_.joint_force_on_child_n(joint).dot(axis_W));
+    auto& channel = channels_.channels[24 + side].values;
+    channel.insert(channel.end(), samples, body_.joint_force_on_child_n(joint).dot(axis_W));
   }
 }
 

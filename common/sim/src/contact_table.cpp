@@ -1,4 +1,5 @@
 #include <cstdlib>
+#include <vector>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -32,20 +33,32 @@ ContactTable ContactTable::load(const std::filesystem::path& path) {
                 "");
     ContactLaw law;
     const std::string a = fields.text(*entry, "a", "");
-    const std::string b = fields.text(*entry, "b", "");
+    // b may list several classes that share the law
+    std::vector<std::string> others;
+    const toml::node& b_node = fields.required(*entry, "b", "");
+    if (const toml::array* list = b_node.as_array(); list != nullptr && !list->empty()) {
+      for (const toml::node& item : *list) {
+        if (!item.is_string()) fields.fail(item, "", "b", "expected a string or strings");
+        others.push_back(item.as_string()->get());
+      }
+    } else {
+      others.push_back(fields.text(*entry, "b", ""));
+    }
     law.stiffness = fields.number(*entry, "stiffness", "");
     law.exponent = fields.number(*entry, "exponent", "");
     law.damping_nspm = fields.number(*entry, "damping", "");
     law.damping_depth_m = fields.number(*entry, "damping_depth", "");
     law.friction_coefficient = fields.number(*entry, "friction", "");
     law.friction_velocity_mps = fields.number(*entry, "friction_velocity", "");
-    try {
-      require_valid(law, fmt::format("{}/{}", a, b).c_str());
-    } catch (const std::invalid_argument& error) {
-      fields.fail(*entry, "", "pair", error.what());
+    for (const std::string& b : others) {
+      try {
+        require_valid(law, fmt::format("{}/{}", a, b).c_str());
+      } catch (const std::invalid_argument& error) {
+        fields.fail(*entry, "", "pair", error.what());
+      }
+      if (!table.laws_.emplace(ordered(a, b), law).second)
+        fields.fail(*entry, "", "pair", fmt::format("{}/{} is given twice", a, b));
     }
-    if (!table.laws_.emplace(ordered(a, b), law).second)
-      fields.fail(*entry, "", "pair", fmt::format("{}/{} is given twice", a, b));
   }
   return table;
 }

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -11,6 +12,9 @@
 
 namespace crashsweep::sim {
 namespace {
+
+// no ball joint swings further than this from its reference posture (the angles' pole is at 180°)
+constexpr double kSwingCone_rad = 160.0 * std::numbers::pi / 180.0;
 
 void set_rotation(dBodyID body, const Eigen::Matrix3d& R_WB) {
   dMatrix3 rotation{};
@@ -122,11 +126,10 @@ HumanBody::HumanBody(OdeWorld& world, const BodyModel& model, const HumanBodyOpt
     dGeomID shell = dCreateSphere(world.space(), options.helmet_model.radius_m);
     dGeomSetBody(shell, bodies_[head]);
     geoms_.push_back(shell);
-    // the head inside the shell touches nothing directly
-    shapes_.erase(shapes_.begin() + static_cast<std::ptrdiff_t>(head));
-    shapes_.push_back(
-        ContactShape{shell, bodies_[head], "helmet", "helmet", options.helmet_model.radius_m});
-    helmet_shape_ = shapes_.size() - 1;
+    // the head inside the shell touches nothing directly: the shell takes its place
+    shapes_[head] =
+        ContactShape{shell, bodies_[head], "helmet", "helmet", options.helmet_model.radius_m};
+    helmet_shape_ = head;
   }
 
   // joints at the reference posture
@@ -189,35 +192,63 @@ Eigen::Matrix3d HumanBody::relative_rotation(const BuiltJoint& joint) const {
   return rotation_of(bodies_[joint.parent]).transpose() * rotation_of(bodies_[joint.child]);
 }
 
+void HumanBody::set_tone(double tone) {
+  if (!(tone >= 1.0) || !std::isfinite(tone))
+    throw std::invalid_argument(fmt::format("muscle tone {} must be at least 1", tone));
+  tone_ = tone;
+}
+
 void HumanBody::apply_passive_moments() {
+  near_a_stop_ = false;
   for (BuiltJoint& built : joints_) {
     const Joint& joint = model_.joints()[built.joint];
     const dBodyID parent = bodies_[built.parent];
     const dBodyID child = bodies_[built.child];
     const Eigen::Matrix3d R_WP = rotation_of(parent);
     const Eigen::Matrix3d R_PC = R_WP.transpose() * rotation_of(child);
-    const Eigen::Vector3d angles = swing_twist_angles(R_PC);
     const Eigen::Vector3d spin_P = R_WP.transpose() * (vector_of(dBodyGetAngularVel(child)) -
                                                        vector_of(dBodyGetAngularVel(parent)));
-    const Eigen::Vector3d twist_axis = R_PC.col(2);
-
-    // swing about the parent's y (and x for a ball), twist about the child's long axis
-    Eigen::Vector3d moment_P =
-        passive_axis_moment_nm(joint, 1, angles.y(), spin_P.y(), built.neutral_rad.y()) *
-        Eigen::Vector3d::UnitY();
-    if (joint.type == Joint::Type::kBall) {
-      moment_P += passive_axis_moment_nm(joint, 0, angles.x(), spin_P.x(), built.neutral_rad.x()) *
-                  Eigen::Vector3d::UnitX();
-      moment_P += passive_axis_moment_nm(joint, 2, angles.z(), spin_P.dot(twist_axis),
-                                         built.neutral_rad.z()) *
-                  twist_axis;
+    Eigen::Vector3d moment_P = Eigen::Vector3d::Zero();
+    Eigen::Vector3d angles = Eigen::Vector3d::Zero();
+    Eigen::Vector3d rates = Eigen::Vector3d::Zero();
+    if (joint.type == Joint::Type::kHinge) {
+      // a hinge turns about the parent's y; ODE holds the other axes
+      angles.y() = std::atan2(R_PC(0, 2), R_PC(0, 0));
+      rates.y() = spin_P.y();
+      moment_P.y() =
+          passive_axis_moment_nm(joint, 1, angles.y(), rates.y(), built.neutral_rad.y(), tone_);
+    } else {
+      // a ball joint: swing and twist moments turned into the torque that does their work
+      // exactly, so that a joint far past its stops gets no energy from them
+      const SwingTwistKinematics kinematics = swing_twist_kinematics(R_PC);
+      angles = kinematics.angles;
+      rates = kinematics.rates(spin_P);
+      Eigen::Vector3d moments;
+      for (Eigen::Index axis = 0; axis < 3; ++axis) {
+        moments[axis] = passive_axis_moment_nm(joint, static_cast<std::size_t>(axis), angles[axis],
+                                               rates[axis], built.neutral_rad[axis], tone_);
+      }
+      // a swing toward the pole of the angles (180°, where they flip) meets a cone stop first,
+      // whatever the box of ranges allows (a shoulder in flexion and abduction)
+      const double swing = std::hypot(angles.x(), angles.y());
+      if (swing > kSwingCone_rad) {
+        const Eigen::Vector2d direction(angles.x() / swing, angles.y() / swing);
+        const double rate = direction.dot(rates.head<2>());
+        moments.head<2>() -= (joint.stop_nm_per_rad * (swing - kSwingCone_rad) +
+                              joint.stop_damping_nms_per_rad * rate) *
+                             direction;
+      }
+      moment_P = kinematics.torque(moments);
     }
     for (std::size_t axis = 0; axis < 3; ++axis) {
       if (joint.type == Joint::Type::kHinge && axis != 1) continue;
-      const double angle = angles[static_cast<Eigen::Index>(axis)];
+      const auto index = static_cast<Eigen::Index>(axis);
       const AxisRange& range = joint.range[axis];
-      built.max_excess_rad =
-          std::max({built.max_excess_rad, angle - range.max_rad, range.min_rad - angle});
+      const double excess = std::max(angles[index] - range.max_rad, range.min_rad - angles[index]);
+      built.max_excess_rad = std::max(built.max_excess_rad, excess);
+      // on a stop, or reaching one within the look-ahead at the present rate
+      const double ahead = angles[index] + rates[index] * stop_horizon_s_;
+      near_a_stop_ = near_a_stop_ || excess > 0.0 || ahead > range.max_rad || ahead < range.min_rad;
     }
     built.moment_on_child_nm = R_WP * moment_P;
     const Eigen::Vector3d& moment = built.moment_on_child_nm;

@@ -33,6 +33,46 @@ Eigen::Vector3d swing_twist_angles(const Eigen::Matrix3d& R_PC) {
   return {swing_vector.x(), swing_vector.y(), twist};
 }
 
+SwingTwistKinematics swing_twist_kinematics(const Eigen::Matrix3d& R_PC) {
+  SwingTwistKinematics kinematics;
+  kinematics.angles = swing_twist_angles(R_PC);
+  const Eigen::Vector3d d = R_PC.col(2);
+  kinematics.axis = d;
+  // σ = k(d) (-d_y, d_x) with k = θ / s, s = |(d_x, d_y)|, θ = atan2(s, d_z)
+  const double s2 = d.x() * d.x() + d.y() * d.y();
+  const double s = std::sqrt(s2);
+  const double r2 = s2 + d.z() * d.z();
+  Eigen::Vector3d grad_k = Eigen::Vector3d::Zero();
+  double k = 1.0;
+  if (s > 1e-9) {
+    const double theta = std::atan2(s, d.z());
+    k = theta / s;
+    // ∂θ/∂d = (d_z d_x / (s r²), d_z d_y / (s r²), -s / r²)
+    const Eigen::Vector3d grad_theta(d.z() * d.x() / (s * r2), d.z() * d.y() / (s * r2), -s / r2);
+    grad_k = grad_theta / s - theta / (s2 * s) * Eigen::Vector3d(d.x(), d.y(), 0.0);
+  }
+  // rows: ∂σx/∂d = -d_y ∇k - k e_y,  ∂σy/∂d = d_x ∇k + k e_x
+  kinematics.swing_jacobian.row(0) = -d.y() * grad_k.transpose();
+  kinematics.swing_jacobian(0, 1) -= k;
+  kinematics.swing_jacobian.row(1) = d.x() * grad_k.transpose();
+  kinematics.swing_jacobian(1, 0) += k;
+  // the twist of a shortest-arc swing turns at ω · (e_z + d) / (1 + e_z · d)
+  kinematics.twist_direction = (Eigen::Vector3d::UnitZ() + d) / std::max(1e-9, 1.0 + d.z());
+  return kinematics;
+}
+
+Eigen::Vector3d SwingTwistKinematics::rates(const Eigen::Vector3d& spin_radps) const {
+  const Eigen::Vector2d swing = swing_jacobian * spin_radps.cross(axis);
+  return {swing.x(), swing.y(), twist_direction.dot(spin_radps)};
+}
+
+Eigen::Vector3d SwingTwistKinematics::torque(const Eigen::Vector3d& moments) const {
+  // the virtual work of m over a virtual rotation δφ: m_xy · J (δφ × d) + m_z w · δφ
+  //   = δφ · (d × Jᵀ m_xy) + δφ · m_z w
+  const Eigen::Vector3d swing_gradient = swing_jacobian.transpose() * moments.head<2>();
+  return axis.cross(swing_gradient) + moments.z() * twist_direction;
+}
+
 Eigen::Matrix3d rotation_from_swing_twist(const Eigen::Vector3d& angles_rad) {
   const Eigen::Vector3d swing_vector(angles_rad.x(), angles_rad.y(), 0.0);
   const double swing_angle = swing_vector.norm();
@@ -44,11 +84,11 @@ Eigen::Matrix3d rotation_from_swing_twist(const Eigen::Vector3d& angles_rad) {
 }
 
 double passive_axis_moment_nm(const Joint& joint, std::size_t axis, double angle_rad,
-                              double rate_radps, double neutral_rad) {
+                              double rate_radps, double neutral_rad, double tone) {
   const AxisRange& range = joint.range[axis];
-  // relaxed muscle tone holding the initial posture, and the joint's own viscosity
-  double moment =
-      -joint.soft_nm_per_rad * (angle_rad - neutral_rad) - joint.damping_nms_per_rad * rate_radps;
+  // muscle tone holding the initial posture, and the joint's own viscosity
+  double moment = -tone * joint.soft_nm_per_rad * (angle_rad - neutral_rad) -
+                  joint.damping_nms_per_rad * rate_radps;
   // ligaments and bone beyond the range of motion
   double excess = 0.0;
   if (angle_rad > range.max_rad) excess = angle_rad - range.max_rad;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <mutex>
 #include <stdexcept>
 
@@ -5,6 +6,10 @@
 
 namespace crashsweep::sim {
 namespace {
+
+// how fast joint drift is corrected (1/s): a 5 ms time constant
+constexpr double kJointErrorCorrection_per_s = 200.0;
+constexpr double kMaximumErp = 0.8;
 
 void initialise_ode_for_this_thread() {
   static std::once_flag process_once;
@@ -24,8 +29,8 @@ OdeWorld::OdeWorld() {
   // a simple space checks pairs in creation order: the same contacts in the same order every run
   space_ = dSimpleSpaceCreate(nullptr);
   dWorldSetGravity(world_, 0.0, 0.0, -kGravity_mps2);
-  // penalty contacts carry the impact physics; ODE's own constraint softening is kept off
-  dWorldSetERP(world_, 0.2);
+  // penalty contacts carry the impact physics; ODE's own constraint softening is kept off (the
+  // error reduction is set per step, see step())
   dWorldSetCFM(world_, 1e-10);
 }
 
@@ -36,6 +41,10 @@ OdeWorld::~OdeWorld() {
 
 void OdeWorld::step(double step_s) {
   if (!(step_s > 0.0)) throw std::invalid_argument("ODE step must be positive");
+  // joint drift is corrected at a rate, not a share per step: ERP / h is the correction
+  // speed per metre of error, so a fixed ERP would correct ten times harder after a switch from
+  // a coarse step to a ten times finer one (a kick through every joint)
+  dWorldSetERP(world_, std::min(kMaximumErp, kJointErrorCorrection_per_s * step_s));
   dWorldStep(world_, step_s);
 }
 

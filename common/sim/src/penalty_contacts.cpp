@@ -13,12 +13,22 @@ namespace {
 
 // a box on a plane touches at up to four corners
 constexpr int kMaxContactsPerPair = 4;
+// a coarse step follows a contact while k h² / m and c h / m stay under this (well inside the
+// explicit limit of 2, so that the step is accurate as well as stable)
+constexpr double kCoarseStability = 0.25;
+// bottoming out: from this share of a pair's penetration limit, the tangent stiffness of its
+// law there times this factor is added
+constexpr double kBottomingOnset = 0.5;
+constexpr double kBottomingStiffening = 20.0;
 // explicit friction stops at most this fraction of the slip per step (the mass at a contact
 // point of a spinning body is below the body's mass)
 constexpr double kFrictionStopFraction = 0.25;
 
+bool moves_freely(dBodyID body) { return body != nullptr && dBodyIsKinematic(body) == 0; }
+
+// the mass a contact can stop: 0 for static and kinematic bodies (they do not give)
 double mass_of(dBodyID body) {
-  if (body == nullptr) return 0.0;
+  if (!moves_freely(body)) return 0.0;
   dMass mass;
   dBodyGetMass(body, &mass);
   return mass.mass;
@@ -39,18 +49,23 @@ void point_velocity(dBodyID body, const dReal* point, dVector3 velocity) {
 std::size_t PenaltyContacts::add_shape(const ContactShape& shape) {
   shapes_.push_back(shape);
   normal_force_n_.push_back(0.0);
+  bounds_.push_back({});
   return shapes_.size() - 1;
 }
 
-void PenaltyContacts::add_pair(std::size_t a, std::size_t b) {
+void PenaltyContacts::add_pair(std::size_t a, std::size_t b, PairRole role) {
   if (a >= shapes_.size() || b >= shapes_.size() || a == b)
     throw std::invalid_argument("contact pair needs two different registered shapes");
-  if (shapes_[a].body == nullptr && shapes_[b].body == nullptr)
-    throw std::invalid_argument(fmt::format("contact pair {}/{}: both shapes are static",
+  if (!moves_freely(shapes_[a].body) && !moves_freely(shapes_[b].body))
+    throw std::invalid_argument(fmt::format("contact pair {}/{}: neither shape can move",
                                             shapes_[a].name, shapes_[b].name));
+  // keep the moving shape first so that a plane is always b
+  if (dGeomGetClass(shapes_[a].geom) == dPlaneClass) std::swap(a, b);
   Pair pair;
   pair.a = a;
   pair.b = b;
+  pair.role = role;
+  pair.plane = dGeomGetClass(shapes_[b].geom) == dPlaneClass;
   pair.law = &laws_.law(shapes_[a].contact_class, shapes_[b].contact_class);
   // the reduced mass of the two bodies (a static one is infinitely heavy)
   const double mass_a = mass_of(shapes_[a].body);
@@ -66,15 +81,21 @@ double PenaltyContacts::normal_force_on_n(std::size_t index) const {
 }
 
 void PenaltyContacts::apply(double time_s, double step_s) {
+  refresh_bounds();
+  stiff_for_coarse_step_ = false;
   std::fill(normal_force_n_.begin(), normal_force_n_.end(), 0.0);
   excess_ = PenetrationExcess{};
   std::array<dContactGeom, kMaxContactsPerPair> contacts{};
   for (Pair& pair : pairs_) {
     const ContactShape& a = shapes_[pair.a];
     const ContactShape& b = shapes_[pair.b];
-    const int found =
-        dCollide(a.geom, b.geom, kMaxContactsPerPair, contacts.data(), sizeof(dContactGeom));
+    // boxes apart: no contact (ODE's narrow phase does not check)
+    const int found = bounds_apart(pair, 0.0) ? 0
+                                              : dCollide(a.geom, b.geom, kMaxContactsPerPair,
+                                                         contacts.data(), sizeof(dContactGeom));
     double pair_force_n = 0.0;
+    double pair_stiffness = 0.0;
+    double pair_damping = 0.0;
     for (int i = 0; i < found; ++i) {
       const dContactGeom& contact = contacts[static_cast<std::size_t>(i)];
       if (!(contact.depth > 0.0)) continue;
@@ -87,7 +108,17 @@ void PenaltyContacts::apply(double time_s, double step_s) {
                                            velocity_a[1] - velocity_b[1],
                                            velocity_a[2] - velocity_b[2]};
       const double closing = -dot(relative.data(), contact.normal);
-      const double normal_force = normal_force_n(*pair.law, contact.depth, closing);
+      // the law, and past half the depth the pair can take, the bone under the flesh (or the
+      // structure behind a panel): a steep linear spring that keeps the shapes from passing
+      // through each other in the hardest impacts
+      const double limit = std::max(a.penetration_limit_m, b.penetration_limit_m);
+      double normal_force = normal_force_n(*pair.law, contact.depth, closing);
+      const double onset = kBottomingOnset * limit;
+      if (pair.role != PairRole::kSelf && contact.depth > onset) {
+        const double tangent =
+            pair.law->stiffness * pair.law->exponent * std::pow(onset, pair.law->exponent - 1.0);
+        normal_force += kBottomingStiffening * tangent * (contact.depth - onset);
+      }
       std::array<double, 3> slip{};
       for (std::size_t k = 0; k < 3; ++k) slip[k] = relative[k] + closing * contact.normal[k];
       const double slip_speed = std::sqrt(dot(slip.data(), slip.data()));
@@ -103,19 +134,35 @@ void PenaltyContacts::apply(double time_s, double step_s) {
       std::array<double, 3> force{};
       for (std::size_t k = 0; k < 3; ++k)
         force[k] = normal_force * contact.normal[k] - friction * slip[k];
-      if (a.body != nullptr)
+      if (moves_freely(a.body))
         dBodyAddForceAtPos(a.body, force[0], force[1], force[2], contact.pos[0], contact.pos[1],
                            contact.pos[2]);
-      if (b.body != nullptr)
+      if (moves_freely(b.body))
         dBodyAddForceAtPos(b.body, -force[0], -force[1], -force[2], contact.pos[0], contact.pos[1],
                            contact.pos[2]);
+      // what a driven vehicle puts in: its point velocity against the force it exerts
+      if (a.body != nullptr && !moves_freely(a.body))
+        work_by_kinematic_j_ -= dot(force.data(), velocity_a) * step_s;
+      if (b.body != nullptr && !moves_freely(b.body))
+        work_by_kinematic_j_ += dot(force.data(), velocity_b) * step_s;
       pair_force_n += normal_force;
+      const ContactLaw& law = *pair.law;
+      pair_stiffness += law.stiffness * law.exponent * std::pow(contact.depth, law.exponent - 1.0);
+      pair_damping += law.damping_nspm * damping_ramp(contact.depth / law.damping_depth_m);
       max_penetration_m_ = std::max(max_penetration_m_, contact.depth);
-      const double limit = std::min(a.body != nullptr ? a.penetration_limit_m : 1e9,
-                                    b.body != nullptr ? b.penetration_limit_m : 1e9);
-      if (contact.depth > limit && contact.depth - limit > excess_.depth_m - excess_.limit_m) {
+      // lost only once deeper than the thicker of the two can take (a plane counts nothing)
+      if (pair.role != PairRole::kSelf && contact.depth > limit &&
+          contact.depth - limit > excess_.depth_m - excess_.limit_m) {
         excess_ = PenetrationExcess{true, a.name, b.name, contact.depth, limit};
       }
+    }
+    // would an explicit coarse step still follow this contact? (stiffness and damping against
+    // the mass they move, summed over the pair's contact points)
+    if (coarse_step_s_ > 0.0 && pair_stiffness > 0.0 && pair.stopping_mass_kg > 0.0) {
+      const double h = coarse_step_s_;
+      if (pair_stiffness * h * h / pair.stopping_mass_kg > kCoarseStability ||
+          pair_damping * h / pair.stopping_mass_kg > kCoarseStability)
+        stiff_for_coarse_step_ = true;
     }
     normal_force_n_[pair.a] += pair_force_n;
     normal_force_n_[pair.b] += pair_force_n;
@@ -135,6 +182,78 @@ void PenaltyContacts::apply(double time_s, double step_s) {
       }
     }
   }
+}
+
+void PenaltyContacts::refresh_bounds() {
+  for (std::size_t i = 0; i < shapes_.size(); ++i) dGeomGetAABB(shapes_[i].geom, bounds_[i].data());
+}
+
+bool PenaltyContacts::bounds_apart(const Pair& pair, double margin_m) const {
+  const auto& a = bounds_[pair.a];
+  if (pair.plane) {
+    // a plane z = d with normal +z (the road): the box's lowest point above it
+    dVector4 plane;
+    dGeomPlaneGetParams(shapes_[pair.b].geom, plane);
+    return a[4] - plane[3] > margin_m;
+  }
+  const auto& b = bounds_[pair.b];
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    if (a[2 * axis] > b[2 * axis + 1] + margin_m || b[2 * axis] > a[2 * axis + 1] + margin_m)
+      return true;
+  }
+  return false;
+}
+
+bool PenaltyContacts::impact_near(double margin_m, double speed_mps) const {
+  for (const Pair& pair : pairs_) {
+    if (pair.role != PairRole::kImpact || bounds_apart(pair, margin_m)) continue;
+    const dBodyID body_a = shapes_[pair.a].body;
+    const dBodyID body_b = shapes_[pair.b].body;
+    const auto& box = bounds_[pair.a];
+    if (pair.plane) {
+      // how fast the shape's lowest point comes down on the road (a rolling ball's does not;
+      // a limb swung at the road's does)
+      if (body_a == nullptr) continue;
+      const dReal* centre = dBodyGetPosition(body_a);
+      dVector3 velocity;
+      dBodyGetPointVel(body_a, centre[0], centre[1], box[4], velocity);
+      if (-velocity[2] > speed_mps) return true;
+      continue;
+    }
+    // two bodies: their centres' relative speed, plus what spin adds at the shape's extent
+    dVector3 velocity_a{0.0, 0.0, 0.0};
+    dVector3 velocity_b{0.0, 0.0, 0.0};
+    if (body_a != nullptr) std::copy_n(dBodyGetLinearVel(body_a), 3, velocity_a);
+    if (body_b != nullptr) std::copy_n(dBodyGetLinearVel(body_b), 3, velocity_b);
+    const double relative[3] = {velocity_a[0] - velocity_b[0], velocity_a[1] - velocity_b[1],
+                                velocity_a[2] - velocity_b[2]};
+    double spin = 0.0;
+    if (body_a != nullptr) {
+      const dReal* w = dBodyGetAngularVel(body_a);
+      const double half_extent =
+          0.5 * std::max({box[1] - box[0], box[3] - box[2], box[5] - box[4]});
+      spin = std::sqrt(dot(w, w)) * half_extent;
+    }
+    if (std::sqrt(dot(relative, relative)) + spin > speed_mps) return true;
+  }
+  return false;
+}
+
+std::vector<std::string> PenaltyContacts::overlaps(double depth_m) const {
+  std::vector<std::string> found;
+  std::array<dContactGeom, kMaxContactsPerPair> contacts{};
+  for (const Pair& pair : pairs_) {
+    const int count = dCollide(shapes_[pair.a].geom, shapes_[pair.b].geom, kMaxContactsPerPair,
+                               contacts.data(), sizeof(dContactGeom));
+    double deepest = 0.0;
+    for (int i = 0; i < count; ++i)
+      deepest = std::max(deepest, contacts[static_cast<std::size_t>(i)].depth);
+    if (deepest > depth_m) {
+      found.push_back(
+          fmt::format("{}/{} {:.4f} m", shapes_[pair.a].name, shapes_[pair.b].name, deepest));
+    }
+  }
+  return found;
 }
 
 }  // namespace crashsweep::sim

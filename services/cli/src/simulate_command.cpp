@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <ctime>
+#include <fstream>
 #include <ostream>
 #include <stdexcept>
 
@@ -13,9 +14,12 @@
 #include <crashsweep/criteria/head_channel.hpp>
 #include <crashsweep/criteria/resultant.hpp>
 #include <crashsweep/sim/contact_table.hpp>
+#include <crashsweep/sim/crash_case.hpp>
 #include <crashsweep/sim/head_drop.hpp>
 #include <crashsweep/sim/ode_world.hpp>
+#include <crashsweep/sim/vehicle_model.hpp>
 
+#include "crash_json.hpp"
 #include "criteria_json.hpp"
 #include "exit_code.hpp"
 
@@ -50,7 +54,7 @@ sim::HeadDropCase drop_case(const SimulateOptions& options) {
   }
   drop.side = sim::parse_impact_side(options.orientation);
   drop.step_s = options.step_s;
-  drop.duration_s = options.duration_s;
+  drop.duration_s = options.duration_s.value_or(0.040);
   sim::require_valid(drop);
   return drop;
 }
@@ -83,9 +87,83 @@ std::string table_text(const nlohmann::ordered_json& r) {
   return text;
 }
 
+sim::CrashCase crash_case(const SimulateOptions& options) {
+  sim::CrashCase crash;
+  crash.scenario = sim::parse_crash_scenario(options.scenario);
+  if (crash.scenario == sim::CrashScenario::kPedestrian) {
+    // thesis 6.1: an unprotected pedestrian, hit by a van
+    crash.ptw_kph = 0.0;
+    crash.helmet = false;
+    crash.vehicle_kph = 40.0;
+  }
+  if (options.ptw_kph) crash.ptw_kph = *options.ptw_kph;
+  if (options.vehicle_kph) crash.vehicle_kph = *options.vehicle_kph;
+  if (options.vehicle) crash.vehicle = *options.vehicle;
+  if (options.helmet) crash.helmet = *options.helmet == "on";
+  if (options.vehicle_braking_g) crash.vehicle_braking_g = *options.vehicle_braking_g;
+  if (options.ptw_braking_g) crash.ptw_braking_g = *options.ptw_braking_g;
+  if (options.offset_m) crash.offset_m = *options.offset_m;
+  if (options.duration_s) crash.duration_s = *options.duration_s;
+  crash.step_s = options.step_s;
+  crash.joint_damping_nms_per_rad = options.joint_damping;
+  crash.contact_damping_nspm = options.contact_damping;
+  crash.thorax_contact_damping_nspm = options.thorax_contact_damping;
+  sim::require_valid(crash);
+  if (crash.vehicle != "none") (void)sim::load_vehicle(crash.vehicle);
+  return crash;
+}
+
+void write_crash_channels(const std::filesystem::path& dir, const sim::CrashResult& run) {
+  std::filesystem::create_directories(dir);
+  const auto& sensors = run.sensors;
+  // acceleration apart, so `crashsweep criteria head_acceleration.csv` reads it back
+  channels::write_channel_csv(dir / "head_acceleration.csv", {"ax", "ay", "az"},
+                              sensors.select({"head_ax", "head_ay", "head_az"}));
+  channels::write_channel_csv(dir / "head_rotation.csv",
+                              {"wx", "wy", "wz", "alphax", "alphay", "alphaz"},
+                              sensors.select({"head_wx", "head_wy", "head_wz", "head_alphax",
+                                              "head_alphay", "head_alphaz"}));
+  std::vector<std::string> rest;
+  for (const auto& name : sensors.names) {
+    if (!name.starts_with("head_")) rest.push_back(name);
+  }
+  channels::write_channel_csv(dir / "body.csv", rest, sensors.select(rest));
+  std::ofstream log(dir / "contacts.csv");
+  log << "start_s,end_s,a,b,peak_force_n\n";
+  for (const auto& event : run.contacts) {
+    log << fmt::format("{:.4f},{:.4f},{},{},{:.1f}\n", event.start_s, event.end_s, event.a, event.b,
+                       event.peak_force_n);
+  }
+  if (!log) throw std::runtime_error("cannot write " + (dir / "contacts.csv").string());
+}
+
+nlohmann::ordered_json simulate_crash(const SimulateOptions& options, sim::CrashCase& crash) {
+  crash = crash_case(options);
+  const auto dir = sim::model_data_dir();
+  const sim::BodyModel body = sim::BodyModel::load(dir / "body_50th_male.toml");
+  const sim::ContactTable contacts = sim::ContactTable::load(dir / "contact_laws.toml");
+  const sim::PtwModel ptw = sim::PtwModel::load(dir / "ptw_sport.toml");
+  const double cpu_start = process_cpu_s();
+  const sim::CrashResult run = sim::run_crash(crash, body, contacts, ptw);
+  nlohmann::ordered_json result = crash_case_json(crash);
+  result.update(crash_result_json(run));
+  result["cpu_s"] = process_cpu_s() - cpu_start;
+  if (!options.channels_dir.empty() && !run.sensors.channels.front().values.empty())
+    write_crash_channels(options.channels_dir, run);
+  return result;
+}
+
+bool is_crash(const std::string& scenario) {
+  return scenario == "ptw-frontal" || scenario == "pedestrian";
+}
+
 }  // namespace
 
 nlohmann::ordered_json simulate(const SimulateOptions& options) {
+  if (is_crash(options.scenario)) {
+    sim::CrashCase crash;
+    return simulate_crash(options, crash);
+  }
   if (options.scenario != "head-drop" && options.scenario != "helmet-drop") {
     throw std::invalid_argument(fmt::format("unknown scenario '{}'", options.scenario));
   }
@@ -143,19 +221,24 @@ nlohmann::ordered_json simulate(const SimulateOptions& options) {
 
 int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err) {
   nlohmann::ordered_json result;
+  sim::CrashCase crash;
   try {
-    result = simulate(options);
+    result = is_crash(options.scenario) ? simulate_crash(options, crash) : simulate(options);
   } catch (const std::invalid_argument& error) {
     err << "crashsweep simulate: " << error.what() << '\n';
     return kExitInvalidInput;
   } catch (const sim::DataFileError& error) {
     err << "crashsweep simulate: " << error.what() << '\n';
     return kExitInvalidInput;
+  } catch (const std::exception& error) {
+    // a model that cannot be built (overlapping parts, a missing law) is the build's fault
+    err << "crashsweep simulate: the case could not run: " << error.what() << '\n';
+    return kExitCasesFailed;
   }
   if (options.format == "json") {
     out << result.dump(2) << '\n';
   } else {
-    out << table_text(result);
+    out << (is_crash(options.scenario) ? crash_table_text(crash, result) : table_text(result));
   }
   return result["status"] == "ok" ? kExitOk : kExitCasesFailed;
 }

@@ -20,23 +20,23 @@ namespace crashsweep::sim {
 ///  - femur_left_n, femur_right_n: axial femur force at the hip (compression > 0), N.
 class BodySensors {
  public:
-  /// Sensors on `body`, sampled every `step_s` seconds, room for `expected_samples`.
-  BodySensors(const HumanBody& body, double step_s, std::size_t expected_samples);
+  /// Sensors on `body`, sampled every `sample_interval_s` seconds, room for `expected_samples`.
+  BodySensors(const HumanBody& body, double sample_interval_s, std::size_t expected_samples);
 
   /// Call just before stepping the world.
   void before_step();
-  /// Call just after stepping the world: appends one sample to every channel.
-  void after_step();
+  /// Call just after stepping the world by `step_s` seconds: appends `samples` equal samples
+  /// to every channel (a coarse step of several sampling intervals holds its reading).
+  void after_step(double step_s, std::size_t samples = 1);
 
   [[nodiscard]] const criteria::ChannelSet& channels() const { return channels_; }
   [[nodiscard]] criteria::ChannelSet take() { return std::move(channels_); }
   [[nodiscard]] std::size_t samples() const;
 
  private:
-  void record(std::size_t first, const Eigen::Vector3d& values);
+  void record(std::size_t first, const Eigen::Vector3d& values, std::size_t samples);
 
   const HumanBody& body_;
-  double step_s_;
   dBodyID head_;
   dBodyID neck_;
   dBodyID thorax_;

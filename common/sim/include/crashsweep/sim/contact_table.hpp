@@ -20,9 +20,10 @@ class DataFileError : public std::runtime_error {
 class ContactTable {
  public:
   /// Reads a table such as common/sim/data/contact_laws.toml: an array `pair` of tables with
-  /// `a`, `b`, `stiffness`, `exponent`, `damping`, `damping_depth`, `friction`,
-  /// `friction_velocity`. Throws DataFileError naming file, line and key for a missing or
-  /// wrongly typed key, an unknown key, an out-of-range value or a pair given twice.
+  /// `a`, `b` (a class or an array of classes sharing the law), `stiffness`, `exponent`, `damping`,
+  /// `damping_depth`, `friction`, `friction_velocity`. Throws DataFileError naming file, line and
+  /// key for a missing or wrongly typed key, an unknown key, an out-of-range value or a pair given
+  /// twice.
   static ContactTable load(const std::filesystem::path& path);
 
   /// The law between classes `a` and `b` in either order. Throws std::out_of_range if none.

@@ -59,15 +59,27 @@ class HumanBody {
   [[nodiscard]] dBodyID body(std::size_t index) const { return bodies_.at(index); }
   [[nodiscard]] dBodyID body(const std::string& segment) const;
 
-  /// The collision shapes: one per segment (model order), then the helmet's if worn; the bare
-  /// head's shape is left out when the helmet is on (the shell encloses it).
+  /// The collision shapes, one per segment in model order; with the helmet on, the head's entry
+  /// is the helmet shell (it encloses the head, which then touches nothing directly).
   [[nodiscard]] const std::vector<ContactShape>& contact_shapes() const { return shapes_; }
   /// The helmet's shape, or nullptr without a helmet.
   [[nodiscard]] const ContactShape* helmet_shape() const;
 
+  /// Scales every joint's soft spring: above 1 the muscle tone of an alert person holding the
+  /// posture (a rider before the crash), 1 relaxed (from the first impact on; the thesis model is
+  /// passive). Throws std::invalid_argument for a value below 1 or not finite.
+  void set_tone(double tone);
+
   /// Adds every joint's passive moment (spring, stop, damping) to its two bodies and remembers
   /// it for the neck sensors. Call once per step before stepping the world.
   void apply_passive_moments();
+
+  /// Whether, in the last apply_passive_moments(), any joint was beyond its range (on a stop) or
+  /// would reach it within the look-ahead at its present rate: the stops are stiff for the
+  /// light segments, so a scenario steps finely then.
+  [[nodiscard]] bool near_a_stop() const { return near_a_stop_; }
+  /// The look-ahead of near_a_stop(), s (a scenario's coarse step, say).
+  void set_stop_horizon(double horizon_s) { stop_horizon_s_ = horizon_s; }
 
   /// The joint that went furthest past its range since the body was built (swing and twist
   /// axes separately), as seen by apply_passive_moments().
@@ -120,6 +132,9 @@ class HumanBody {
   std::vector<ContactShape> shapes_;
   std::vector<BuiltJoint> joints_;
   std::size_t helmet_shape_ = static_cast<std::size_t>(-1);
+  double tone_ = 1.0;
+  bool near_a_stop_ = false;
+  double stop_horizon_s_ = 0.0;
 };
 
 }  // namespace crashsweep::sim

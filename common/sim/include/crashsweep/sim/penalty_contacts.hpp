@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -16,7 +17,8 @@ struct ContactShape {
   dBodyID body = nullptr;  ///< null for static scenery (road, anvil)
   std::string contact_class;
   std::string name;  ///< what the contact log calls it, e.g. "head", "road"
-  /// Penetration past which the contact cannot hold the body (the case diverges), m.
+  /// Penetration this shape can take before a contact through it is lost (the case diverges),
+  /// m; a pair is lost past the larger of its two shapes' limits. 0 for a plane.
   double penetration_limit_m = 0.0;
 };
 
@@ -40,8 +42,10 @@ struct PenetrationExcess {
 
 /// Penalty contact between chosen pairs of shapes: ODE finds the overlaps and their depths, the
 /// eq. 6-1 law of the pair's classes gives the force (with regularised friction), applied equal
-/// and opposite at the contact point. Pairs are tested in the order they were added, so a case
-/// is reproducible bit for bit. Keeps a log of every touch.
+/// and opposite at the contact point. Past half a pair's penetration limit the contact bottoms
+/// out: a linear spring twenty times the law's stiffness there is added (the bone under the flesh,
+/// the structure behind a panel), so that the hardest impacts do not pass through. Pairs are tested
+/// in the order they were added, so a case is reproducible bit for bit. Keeps a log of every touch.
 class PenaltyContacts {
  public:
   explicit PenaltyContacts(const ContactTable& laws) : laws_(laws) {}
@@ -49,15 +53,49 @@ class PenaltyContacts {
   /// Registers a shape; returns its index.
   std::size_t add_shape(const ContactShape& shape);
 
+  /// What a pair of shapes is to the model.
+  enum class PairRole {
+    kImpact,   ///< hard contacts (a body on the road or a vehicle): the fine step when near
+    kResting,  ///< soft contacts (a tyre on the road, a rider on the seat): any step holds them
+    kSelf,     ///< a body against its own parts (the helmet's interference with the chest): soft,
+               ///< no bottoming out and never a divergence (the joints decide how far they go)
+  };
+
   /// Tests shapes `a` and `b` (indices from add_shape) against each other every step. Throws
   /// std::out_of_range if the table has no law for their classes, std::invalid_argument for an
-  /// index out of range or two static shapes.
-  void add_pair(std::size_t a, std::size_t b);
+  /// index out of range or two static (or kinematic) shapes.
+  void add_pair(std::size_t a, std::size_t b, PairRole role = PairRole::kImpact);
+
+  /// Updates every shape's bounding box from the bodies' current poses (apply() does it too).
+  void refresh_bounds();
+
+  /// Whether an impact pair's bounding boxes (as of the last refresh) are within `margin_m` of
+  /// each other while their bodies move faster than `speed_mps` relative to each other (against
+  /// a plane: the shape's lowest point coming down; between bodies: their centres' relative
+  /// speed plus spin times size), i.e. whether a contact may start or be hard within the next
+  /// coarse step.
+  [[nodiscard]] bool impact_near(double margin_m, double speed_mps) const;
 
   /// Finds the contacts at time `time_s` (s) and adds their forces to the bodies. Call once per
-  /// step of `step_s` seconds, before stepping the world. Friction is capped at what stops the
-  /// slip over a few steps, so a sticking contact does not chatter at any friction velocity.
+  /// step of `step_s` seconds, before stepping the world. Friction is
+  /// capped at what stops the slip over a few steps, so a sticking contact does not chatter.
   void apply(double time_s, double step_s);
+
+  /// The step against which apply() judges whether a contact is too stiff for it (s); 0, the
+  /// default, judges nothing.
+  void set_coarse_step(double step_s) { coarse_step_s_ = step_s; }
+
+  /// Whether a contact of the last apply() was too stiff or too damped for an explicit coarse
+  /// step: its stiffness times the step squared, or its damping times the step, over the mass
+  /// it moves, above a quarter.
+  [[nodiscard]] bool stiff_for_coarse_step() const { return stiff_for_coarse_step_; }
+
+  /// Overlaps deeper than `depth_m` right now, as "a/b depth" texts (for checking a scene
+  /// before it runs). Applies no force.
+  [[nodiscard]] std::vector<std::string> overlaps(double depth_m) const;
+
+  /// Work done on the dynamic bodies by kinematically driven ones (a vehicle), J, so far.
+  [[nodiscard]] double work_by_kinematic_j() const { return work_by_kinematic_j_; }
 
   [[nodiscard]] const std::vector<ContactEvent>& log() const { return log_; }
   [[nodiscard]] const PenetrationExcess& excess() const { return excess_; }
@@ -72,15 +110,23 @@ class PenaltyContacts {
     std::size_t b = 0;
     const ContactLaw* law = nullptr;
     double stopping_mass_kg = 0.0;
+    PairRole role = PairRole::kImpact;
+    bool plane = false;              ///< b is a plane (bounds are infinite; test the normal)
     std::ptrdiff_t open_event = -1;  ///< index into log_ while touching
   };
+
+  [[nodiscard]] bool bounds_apart(const Pair& pair, double margin_m) const;
 
   const ContactTable& laws_;
   std::vector<ContactShape> shapes_;
   std::vector<Pair> pairs_;
   std::vector<ContactEvent> log_;
   std::vector<double> normal_force_n_;
+  std::vector<std::array<double, 6>> bounds_;  ///< min x, max x, min y, max y, min z, max z
   PenetrationExcess excess_;
+  double work_by_kinematic_j_ = 0.0;
+  double coarse_step_s_ = 0.0;
+  bool stiff_for_coarse_step_ = false;
   double max_penetration_m_ = 0.0;
 };
 

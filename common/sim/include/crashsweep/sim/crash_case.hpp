@@ -1,0 +1,115 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <crashsweep/criteria/channel_set.hpp>
+#include <crashsweep/criteria/head_channel.hpp>
+#include <crashsweep/criteria/hic.hpp>
+#include <crashsweep/criteria/lower_extremity.hpp>
+#include <crashsweep/criteria/neck.hpp>
+#include <crashsweep/sim/body_model.hpp>
+#include <crashsweep/sim/contact_table.hpp>
+#include <crashsweep/sim/penalty_contacts.hpp>
+#include <crashsweep/sim/ptw_model.hpp>
+
+namespace crashsweep::sim {
+
+/// The crash scenarios of thesis chapters 6 and 7.
+enum class CrashScenario {
+  kPtwFrontal,  ///< a rider on a sport motorcycle head-on into a vehicle (7.2, 7.3)
+  kPedestrian,  ///< a standing pedestrian, unaware, hit side-on by a braking vehicle (6.1)
+};
+
+/// Parses "ptw-frontal" or "pedestrian". Throws std::invalid_argument otherwise.
+CrashScenario parse_crash_scenario(const std::string& text);
+std::string to_string(CrashScenario scenario);
+
+/// One crash case. Speeds are those at the first contact; the vehicle brakes from that moment
+/// at `vehicle_braking_g` (thesis 7.2: 0.8 g, driven, no rebound).
+struct CrashCase {
+  CrashScenario scenario = CrashScenario::kPtwFrontal;
+  double ptw_kph = 50.0;        ///< motorcycle speed (ptw-frontal only)
+  double vehicle_kph = 30.0;    ///< opposing vehicle speed
+  std::string vehicle = "van";  ///< a file in data/vehicles, or "none" (ptw-frontal only)
+  bool helmet = true;
+  double vehicle_braking_g = 0.8;
+  double ptw_braking_g = 0.0;  ///< motorcycle brakes from the start, 80 % front / 20 % rear
+  double offset_m = 0.0;       ///< vehicle moved to its right (toward the rider's A-pillar)
+  double duration_s = 5.0;     ///< time limit; a run ends earlier once the body is at rest
+  double step_s = 1e-4;        ///< fine step, also the sensor interval (10 kHz)
+  int coarse_step_factor = 1;  ///< steps this many times longer while nothing hard is near (1: off)
+  std::optional<double> joint_damping_nms_per_rad;  ///< every joint (thesis Table 6-6: 0.2)
+  std::optional<double>
+      contact_damping_nspm;  ///< head and flesh against the vehicle (Table 6-6: 50)
+  std::optional<double> thorax_contact_damping_nspm;  ///< thorax against the vehicle (200)
+};
+
+/// Refuses a case outside its ranges with std::invalid_argument naming the parameter and its
+/// range: speeds [0, 150] km/h, vehicle braking [0, 1.5] g, PTW braking [0, 1.2] g, offset
+/// [-1.5, 1.5] m, duration (0, 10] s, step [1e-5, 1e-4] s, coarse factor [1, 20], joint damping
+/// [0, 50] N m s/rad, contact dampings [0, 20000] N s/m; a pedestrian case needs ptw_kph 0 and a
+/// vehicle, "none" is only for ptw-frontal.
+void require_valid(const CrashCase& crash);
+
+/// The head criteria of one phase of the crash (CFC 1000 resultant).
+struct ImpactPhase {
+  double start_s = 0.0;
+  double end_s = 0.0;
+  criteria::HeadChannelCriteria head;
+};
+
+/// What a crash case produced.
+struct CrashResult {
+  std::string status = "ok";  ///< "ok" or "diverged"
+  std::string message;
+  /// First rider-vehicle contact and the 150 ms after it; absent if the rider never touched.
+  std::optional<ImpactPhase> main_impact;
+  /// First head or helmet contact with the road after the main impact, to the end.
+  std::optional<ImpactPhase> floor_impact;
+  criteria::HicResult thac;   ///< thorax x, CFC 600, main-impact window (whole run if none)
+  double chest_a3ms_g = 0.0;  ///< thorax resultant, CFC 600
+  criteria::NeckLoadPeaks upper_neck;  ///< CFC 600 peaks (Table 4-14 loads)
+  std::vector<criteria::NeckToleranceCheck> upper_neck_checks;
+  criteria::FemurForceResult femur_left;
+  criteria::FemurForceResult femur_right;
+  double head_peak_angular_acceleration_radps2 = 0.0;
+  double head_gambit = 0.0;
+  std::optional<double> first_vehicle_contact_s;  ///< of anything (motorcycle or rider)
+  std::optional<double> floor_contact_s;          ///< of the head or helmet
+  std::string
+      first_road_contact;  ///< the rider's segment that touched the road first, after the impact
+  Eigen::Vector3d head_rest_position_m = Eigen::Vector3d::Zero();
+  double throw_distance_m = 0.0;  ///< pelvis, on the road plane, from the first contact to the end
+  std::optional<double> grip_release_left_s;
+  std::optional<double> grip_release_right_s;
+  bool came_to_rest = false;
+  /// Bookkeeping: velocities at the end (m/s, world) and the energy of body and motorcycle
+  /// (kinetic plus potential above the road, J) at the start and the end.
+  Eigen::Vector3d ptw_velocity_end_mps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d body_velocity_end_mps = Eigen::Vector3d::Zero();  ///< of its centre of mass
+  double energy_start_j = 0.0;
+  double energy_end_j = 0.0;
+  double simulated_s = 0.0;
+  std::size_t steps = 0;       ///< ODE steps taken
+  std::size_t fine_steps = 0;  ///< of which at the fine step
+  double max_penetration_m = 0.0;
+  double vehicle_work_j = 0.0;   ///< energy the driven vehicle put into rider and motorcycle
+  criteria::ChannelSet sensors;  ///< see BodySensors, every fine step
+  std::vector<ContactEvent> contacts;
+};
+
+/// Runs one case on a fresh ODE world: the body, its helmet, the motorcycle, the vehicle, the
+/// road. Never throws for physics that goes wrong: a non-finite state, a penetration past a
+/// shape's half thickness, or energy growing past what the vehicle put in ends the run
+/// "diverged" with a message naming bodies and time. Throws std::invalid_argument for an invalid
+/// case or an unknown vehicle, DataFileError for a bad vehicle file, std::out_of_range for a
+/// missing contact law, std::logic_error if the scene starts with parts overlapping (a model-data
+/// error).
+CrashResult run_crash(const CrashCase& crash, const BodyModel& body, const ContactTable& contacts,
+                      const PtwModel& ptw);
+
+}  // namespace crashsweep::sim

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <crashsweep/sim/rigid_part.hpp>
+
+namespace crashsweep::sim {
+
+/// An opposing vehicle: a kinematically driven rigid body (thesis 7.2: driven at its speed with
+/// constant braking, no rebound) whose front is built from parts with their own contact classes.
+/// Frame: x forward with the front at x = 0 and the body toward -x, y left, z up, road at z = 0.
+struct VehicleModel {
+  std::string name;
+  std::string description;
+  std::vector<RigidPart> parts;
+
+  /// Reads a vehicle file such as common/sim/data/vehicles/van.toml. Throws DataFileError naming
+  /// file, line and key for a missing, unknown or invalid key.
+  static VehicleModel load(const std::filesystem::path& path);
+
+  /// The foremost x of any part at height `z_m` band [z_low, z_high] (m), or of all parts when
+  /// no part spans the band.
+  [[nodiscard]] double front_x_m(double z_low_m, double z_high_m) const;
+};
+
+/// The vehicles shipped in the model data directory (file names without .toml), sorted.
+std::vector<std::string> available_vehicles();
+
+/// Loads vehicle `name` from the model data directory. Throws std::invalid_argument listing the
+/// available vehicles if there is no such file, DataFileError if it is invalid.
+VehicleModel load_vehicle(const std::string& name);
+
+}  // namespace crashsweep::sim

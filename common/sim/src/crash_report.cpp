@@ -1,0 +1,131 @@
+#include "crash_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <crashsweep/criteria/cfc_filter.hpp>
+#include <crashsweep/criteria/clip.hpp>
+#include <crashsweep/criteria/head.hpp>
+#include <crashsweep/criteria/head_channel.hpp>
+#include <crashsweep/criteria/resultant.hpp>
+#include <crashsweep/criteria/thorax.hpp>
+#include <crashsweep/criteria/units.hpp>
+
+namespace crashsweep::sim {
+namespace {
+
+namespace cr = crashsweep::criteria;
+
+// the main impact's window after the first rider-vehicle contact (DESIGN 4)
+constexpr double kMainImpactWindow_s = 0.150;
+// a phase shorter than this has no criteria (the 3 ms clip needs at least its own length)
+constexpr double kShortestPhase_s = 0.003;
+
+bool is_rider(const std::string& name) {
+  return name != "road" && !name.starts_with("vehicle:") && !name.starts_with("ptw:");
+}
+
+bool is_vehicle(const std::string& name) { return name.starts_with("vehicle:"); }
+
+// the samples of `channel` from `start_s` to `end_s`, keeping their times
+cr::Channel window(const cr::Channel& channel, double start_s, double end_s) {
+  const double interval = 1.0 / channel.sample_rate_hz;
+  const auto first = static_cast<std::size_t>(
+      std::max(0.0, std::ceil((start_s - channel.start_time_s) / interval - 1e-9)));
+  const auto last = std::min(
+      channel.values.size(),
+      static_cast<std::size_t>(std::floor((end_s - channel.start_time_s) / interval + 1e-9)) + 1);
+  cr::Channel part{channel.time_at(first), channel.sample_rate_hz, {}};
+  if (first < last)
+    part.values.assign(channel.values.begin() + static_cast<std::ptrdiff_t>(first),
+                       channel.values.begin() + static_cast<std::ptrdiff_t>(last));
+  return part;
+}
+
+std::optional<ImpactPhase> phase(const cr::Channel& head_resultant, double start_s, double end_s) {
+  const cr::Channel part = window(head_resultant, start_s, end_s);
+  if (part.values.size() < 2 || part.duration_s() < kShortestPhase_s) return std::nullopt;
+  return ImpactPhase{start_s, end_s, cr::head_channel_criteria(part)};
+}
+
+double largest(const std::vector<double>& values, double sign) {
+  double best = 0.0;
+  for (const double value : values) best = std::max(best, sign * value);
+  return best;
+}
+
+}  // namespace
+
+void report_crash(CrashResult& result) {
+  const cr::ChannelSet& sensors = result.sensors;
+  const cr::Channel& first = sensors.channels.front();
+  const double end_s = first.start_time_s + first.duration_s();
+
+  // head: CFC 1000 on each axis over the whole record, then the phases cut from the resultant
+  const cr::Channel head =
+      cr::filtered_resultant(sensors.channel("head_ax"), sensors.channel("head_ay"),
+                             sensors.channel("head_az"), cr::ChannelFrequencyClass::kCfc1000);
+  std::optional<double> main_start_s;
+  for (const ContactEvent& event : result.contacts) {
+    if ((is_rider(event.a) && is_vehicle(event.b)) || (is_rider(event.b) && is_vehicle(event.a))) {
+      main_start_s = event.start_s;
+      break;
+    }
+  }
+  if (main_start_s) {
+    result.main_impact =
+        phase(head, *main_start_s, std::min(end_s, *main_start_s + kMainImpactWindow_s));
+    for (const ContactEvent& event : result.contacts) {
+      if (event.start_s < *main_start_s) continue;
+      const std::string& other = event.a == "road" ? event.b : event.a;
+      if (event.a != "road" && event.b != "road") continue;
+      if (!is_rider(other)) continue;
+      if (result.first_road_contact.empty()) result.first_road_contact = other;
+      if (other == "head" || other == "helmet") {
+        result.floor_contact_s = event.start_s;
+        result.floor_impact = phase(head, event.start_s, end_s);
+        break;
+      }
+    }
+  }
+
+  // chest: CFC 600; ThAC over the main impact (the whole run when there is none)
+  const auto cfc600 = cr::ChannelFrequencyClass::kCfc600;
+  const cr::Channel thorax_x = cr::filtered(sensors.channel("thorax_ax"), cfc600);
+  const cr::Channel thorax_window =
+      main_start_s
+          ? window(thorax_x, *main_start_s, std::min(end_s, *main_start_s + kMainImpactWindow_s))
+          : thorax_x;
+  if (thorax_window.values.size() >= 2)
+    result.thac = cr::thorax_acceleration_criterion(thorax_window);
+  const cr::Channel chest =
+      cr::filtered_resultant(sensors.channel("thorax_ax"), sensors.channel("thorax_ay"),
+                             sensors.channel("thorax_az"), cfc600);
+  if (chest.duration_s() >= kShortestPhase_s) result.chest_a3ms_g = cr::to_g(cr::clip_3ms(chest));
+
+  // upper neck: CFC 600 peaks against Table 4-14
+  const cr::Channel fx = cr::filtered(sensors.channel("neck_upper_fx"), cfc600);
+  const cr::Channel fz = cr::filtered(sensors.channel("neck_upper_fz"), cfc600);
+  const cr::Channel my = cr::filtered(sensors.channel("neck_upper_my"), cfc600);
+  result.upper_neck.tension_n = largest(fz.values, 1.0);
+  result.upper_neck.compression_n = largest(fz.values, -1.0);
+  result.upper_neck.shear_ap_n = std::max(largest(fx.values, 1.0), largest(fx.values, -1.0));
+  result.upper_neck.flexion_moment_nm = largest(my.values, 1.0);
+  result.upper_neck.extension_moment_nm = largest(my.values, -1.0);
+  result.upper_neck_checks = cr::assess_neck(result.upper_neck);
+
+  // femurs: CFC 600, compression and its duration against the FFC curve
+  result.femur_left =
+      cr::femur_force_criterion(cr::filtered(sensors.channel("femur_left_n"), cfc600));
+  result.femur_right =
+      cr::femur_force_criterion(cr::filtered(sensors.channel("femur_right_n"), cfc600));
+
+  // head rotation: angular acceleration (CFC 1000 per axis) and GAMBIT with the linear one
+  const cr::Channel angular =
+      cr::filtered_resultant(sensors.channel("head_alphax"), sensors.channel("head_alphay"),
+                             sensors.channel("head_alphaz"), cr::ChannelFrequencyClass::kCfc1000);
+  result.head_peak_angular_acceleration_radps2 = cr::peak(angular).value;
+  result.head_gambit = cr::gambit(head, angular).value;
+}
+
+}  // namespace crashsweep::sim

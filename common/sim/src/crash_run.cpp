@@ -1,0 +1,650 @@
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include <crashsweep/sim/body_fall.hpp>
+#include <crashsweep/sim/body_sensors.hpp>
+#include <crashsweep/sim/com_sensor.hpp>
+#include <crashsweep/sim/crash_case.hpp>
+#include <crashsweep/sim/human_body.hpp>
+#include <crashsweep/sim/ode_world.hpp>
+#include <crashsweep/sim/vehicle_model.hpp>
+
+#include "crash_report.hpp"
+
+namespace crashsweep::sim {
+namespace {
+
+constexpr double kKph_mps = 1.0 / 3.6;
+// the rider settles on the seat for this long before the vehicle arrives
+constexpr double kSettle_s = 0.3;
+// the gap the settled rider's motorcycle, or the pedestrian, leaves to the vehicle
+constexpr double kStartGap_m = 0.05;
+// muscle tone of an alert rider or pedestrian until the first impact (times the soft springs)
+constexpr double kAlertTone = 20.0;
+// the rider's balance before the crash: roll stiffness and damping on the frame
+constexpr double kBalanceStiffness_nmprad = 5000.0;
+constexpr double kBalanceDamping_nmsprad = 500.0;
+// no rider holds a motorcycle exactly upright: the balance holds it 0.5° to the left, so that it
+// falls once let go (a perfectly symmetric model would roll on upright for ever)
+constexpr double kBalanceLean_rad = 0.5 * std::numbers::pi / 180.0;
+// how far a hand's grip sits beyond the wrist, along the forearm
+constexpr double kGripBeyondWrist_m = 0.07;
+// checks of state, energy and rest every this long
+constexpr double kCheckInterval_s = 0.01;
+// at rest: the body's kinetic energy below this (a 76 kg body at 0.25 m/s), for this long
+constexpr double kRestEnergy_j = 2.5;
+constexpr double kRestHold_s = 0.2;
+// energy may exceed its start plus the vehicle's work by this much (J, and a share of the start)
+constexpr double kEnergyAllowance_j = 10.0;
+constexpr double kEnergyAllowanceShare = 0.02;
+constexpr double kBrakeSpinRegularisation_radps = 0.5;
+// the fine step throughout the main impact, and whenever a hard contact comes nearer than the
+// coarse step could follow (faster than this)
+constexpr double kFineAfterFirstContact_s = 0.150;
+constexpr double kApproachSpeed_mps = 1.0;
+
+void require_range(double value, double low, double high, const char* what, const char* unit) {
+  if (!(value >= low && value <= high)) {
+    throw std::invalid_argument(
+        fmt::format("{} {} {} is outside [{}, {}] {}", what, value, unit, low, high, unit));
+  }
+}
+
+void set_pose(dBodyID body, const Eigen::Vector3d& position, const Eigen::Matrix3d& R_WB) {
+  dBodySetPosition(body, position.x(), position.y(), position.z());
+  dMatrix3 rotation{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) rotation[4 * i + j] = R_WB(i, j);
+  }
+  dBodySetRotation(body, rotation);
+}
+
+dBodyID create_rigid_body(dWorldID world, double mass_kg, const Eigen::Vector3d& inertia_kgm2) {
+  dBodyID body = dBodyCreate(world);
+  dMass mass;
+  dMassSetParameters(&mass, mass_kg, 0, 0, 0, inertia_kgm2.x(), inertia_kgm2.y(), inertia_kgm2.z(),
+                     0, 0, 0);
+  dBodySetMass(body, &mass);
+  return body;
+}
+
+// a rigid body from the motorcycle file, its parts registered as contact shapes
+struct PtwPartShapes {
+  dBodyID body = nullptr;
+  std::vector<std::size_t> shapes;
+};
+
+// the motorcycle in the world, with its rider's grips and pegs
+struct Motorcycle {
+  dBodyID frame = nullptr;
+  dBodyID fork = nullptr;
+  dBodyID rear_wheel = nullptr;
+  dBodyID front_wheel = nullptr;
+  dJointID steering = nullptr;
+  dJointID rear_axle = nullptr;
+  dJointID front_axle = nullptr;
+  std::array<dJointID, 2> grips{};
+  std::array<dJointFeedback, 2> grip_feedback{};
+  std::vector<std::size_t> frame_shapes;  ///< seat, tail, tank, engine, fairing, pegs
+  std::vector<std::size_t> tyre_shapes;
+  std::vector<std::size_t> peg_shapes;
+  double brake_torque_front_nm = 0.0;
+  double brake_torque_rear_nm = 0.0;
+  double steering_damping = 0.0;
+  double mass_kg = 0.0;
+};
+
+// a whole crash scene: world, road, vehicle, motorcycle, body, contacts, sensors
+class CrashScene {
+ public:
+  CrashScene(const CrashCase& crash, const BodyModel& body_model, const ContactTable& laws,
+             const PtwModel& ptw_model);
+  CrashResult run();
+
+ private:
+  void build_vehicle();
+  void build_motorcycle();
+  void seat_rider();
+  void place_pedestrian();
+  void register_contacts();
+  void apply_ptw_forces();
+  void drive_vehicle(double time_s);
+  void check_grips(double time_s);
+  [[nodiscard]] double dynamic_energy_j() const;
+  [[nodiscard]] bool body_at_rest() const;
+  [[nodiscard]] std::string non_finite_body() const;
+  [[nodiscard]] bool is_vehicle_shape(const std::string& name) const;
+
+  CrashCase crash_;
+  BodyModel body_model_;
+  ContactTable laws_;
+  const PtwModel& ptw_model_;
+  OdeWorld ode_;
+  std::unique_ptr<HumanBody> body_;
+  std::unique_ptr<PenaltyContacts> penalty_;
+  std::optional<VehicleModel> vehicle_model_;
+  dBodyID vehicle_ = nullptr;
+  std::vector<std::size_t> vehicle_shapes_;
+  std::size_t road_ = 0;
+  std::optional<Motorcycle> ptw_;
+  double vehicle_speed_mps_ = 0.0;
+  double vehicle_direction_ = -1.0;  ///< world x direction the vehicle drives in
+  std::optional<double> first_vehicle_contact_s_;
+  std::array<std::optional<double>, 2> grip_release_s_{};
+};
+
+CrashScene::CrashScene(const CrashCase& crash, const BodyModel& body_model,
+                       const ContactTable& laws, const PtwModel& ptw_model)
+    : crash_(crash), body_model_(body_model), laws_(laws), ptw_model_(ptw_model) {
+  if (crash_.joint_damping_nms_per_rad)
+    body_model_.set_joint_damping(*crash_.joint_damping_nms_per_rad);
+  if (crash_.vehicle != "none") vehicle_model_ = load_vehicle(crash_.vehicle);
+
+  // the case's contact damping overrides apply to the body against every vehicle part
+  if (vehicle_model_) {
+    for (const RigidPart& part : vehicle_model_->parts) {
+      const auto override_damping = [&](const char* body_class, const std::optional<double>& b) {
+        if (!b) return;
+        ContactLaw law = laws_.law(body_class, part.contact_class);
+        law.damping_nspm = *b;
+        laws_.set(body_class, part.contact_class, law);
+      };
+      override_damping("head", crash_.contact_damping_nspm);
+      override_damping("flesh", crash_.contact_damping_nspm);
+      override_damping("thorax", crash_.thorax_contact_damping_nspm);
+    }
+  }
+
+  penalty_ = std::make_unique<PenaltyContacts>(laws_);
+  const dGeomID road = dCreatePlane(ode_.space(), 0, 0, 1, 0);
+  road_ = penalty_->add_shape({road, nullptr, "road", "road", 0.0});
+
+  HumanBodyOptions options;
+  options.helmet = crash_.helmet;
+  if (crash_.scenario == CrashScenario::kPtwFrontal) {
+    options.posture = "riding";
+    body_ = std::make_unique<HumanBody>(ode_, body_model_, options);
+    build_motorcycle();
+    seat_rider();
+  } else {
+    options.posture = "standing";
+    // facing +y: the vehicle, driving along +x, meets the body's left side
+    options.yaw_rad = std::numbers::pi / 2.0;
+    body_ = std::make_unique<HumanBody>(ode_, body_model_, options);
+    place_pedestrian();
+  }
+  body_->set_tone(kAlertTone);
+  if (vehicle_model_) build_vehicle();
+  register_contacts();
+
+  // nothing may start inside anything else
+  penalty_->refresh_bounds();
+  const auto overlapping = penalty_->overlaps(0.002);
+  if (!overlapping.empty()) {
+    throw std::logic_error(fmt::format("the {} scene starts with overlapping parts: {}",
+                                       to_string(crash_.scenario), overlapping.front()));
+  }
+}
+
+void CrashScene::build_motorcycle() {
+  Motorcycle ptw;
+  const PtwModel& model = ptw_model_;
+  const double speed = crash_.ptw_kph * kKph_mps;
+  const auto make = [&](const PtwBody& data) {
+    dBodyID body = create_rigid_body(ode_.world(), data.mass_kg, data.inertia_kgm2);
+    set_pose(body, data.com_m, Eigen::Matrix3d::Identity());
+    dBodySetLinearVel(body, speed, 0.0, 0.0);
+    return body;
+  };
+  ptw.frame = make(model.frame);
+  ptw.fork = make(model.fork);
+  ptw.rear_wheel = make(model.rear_wheel);
+  ptw.front_wheel = make(model.front_wheel);
+  // rolling wheels: spin about +y for travel along +x
+  dBodySetAngularVel(ptw.rear_wheel, 0.0, speed / model.rear_wheel.parts.front().radius_m, 0.0);
+  dBodySetAngularVel(ptw.front_wheel, 0.0, speed / model.front_wheel.parts.front().radius_m, 0.0);
+
+  const auto hinge = [&](dBodyID a, dBodyID b, const Eigen::Vector3d& anchor,
+                         const Eigen::Vector3d& axis) {
+    dJointID joint = dJointCreateHinge(ode_.world(), nullptr);
+    dJointAttach(joint, a, b);
+    dJointSetHingeAnchor(joint, anchor.x(), anchor.y(), anchor.z());
+    dJointSetHingeAxis(joint, axis.x(), axis.y(), axis.z());
+    return joint;
+  };
+  ptw.rear_axle =
+      hinge(ptw.frame, ptw.rear_wheel, model.rear_wheel.com_m, Eigen::Vector3d::UnitY());
+  ptw.front_axle =
+      hinge(ptw.fork, ptw.front_wheel, model.front_wheel.com_m, Eigen::Vector3d::UnitY());
+  const Eigen::Vector3d steering_axis(-std::sin(model.rake_rad), 0.0, std::cos(model.rake_rad));
+  ptw.steering = hinge(ptw.frame, ptw.fork, model.steering_axis_point_m, steering_axis);
+  ptw.steering_damping = model.steering_damping_nms_per_rad;
+  ptw.mass_kg = model.mass_kg();
+
+  const auto add_parts = [&](dBodyID body, const PtwBody& data, std::vector<std::size_t>& into) {
+    for (const RigidPart& part : data.parts) {
+      const dGeomID geom = create_part_geom(ode_.space(), body, part, data.com_m);
+      into.push_back(penalty_->add_shape(
+          {geom, body, part.contact_class, "ptw:" + part.name, part.half_thickness_m()}));
+    }
+  };
+  add_parts(ptw.frame, model.frame, ptw.frame_shapes);
+  add_parts(ptw.rear_wheel, model.rear_wheel, ptw.tyre_shapes);
+  add_parts(ptw.front_wheel, model.front_wheel, ptw.tyre_shapes);
+  ptw_ = std::move(ptw);
+}
+
+void CrashScene::seat_rider() {
+  Motorcycle& ptw = *ptw_;
+  const PtwModel& model = ptw_model_;
+  // the pelvis's lowest point on the seat, its middle over the seat point
+  const ContactShape& pelvis = body_->contact_shapes()[body_model_.segment_index("pelvis")];
+  dReal bounds[6];
+  dGeomGetAABB(pelvis.geom, bounds);
+  body_->translate(Eigen::Vector3d(model.seat_x_m - 0.5 * (bounds[0] + bounds[1]), 0.0,
+                                   model.seat_z_m + 0.001 - bounds[4]));
+  body_->set_velocity(Eigen::Vector3d(crash_.ptw_kph * kKph_mps, 0.0, 0.0));
+
+  // hands on the grips: ball joints on the fork a little beyond each wrist
+  const char* sides[2] = {"left", "right"};
+  for (std::size_t side = 0; side < 2; ++side) {
+    const std::string arm = std::string("lower_arm_") + sides[side];
+    const Segment& segment = body_model_.segment(arm);
+    const dBodyID forearm = body_->body(arm);
+    const Eigen::Matrix3d R_WA = rotation_of(forearm);
+    const Eigen::Vector3d origin = vector_of(dBodyGetPosition(forearm)) - R_WA * segment.com_m;
+    const Eigen::Vector3d wrist = origin + R_WA * segment.joints_m.at("wrist");
+    const Eigen::Vector3d elbow = origin + R_WA * segment.joints_m.at("elbow");
+    const Eigen::Vector3d grip = wrist + kGripBeyondWrist_m * (wrist - elbow).normalized();
+    ptw.grips[side] = dJointCreateBall(ode_.world(), nullptr);
+    dJointAttach(ptw.grips[side], forearm, ptw.fork);
+    dJointSetBallAnchor(ptw.grips[side], grip.x(), grip.y(), grip.z());
+    dJointSetFeedback(ptw.grips[side], &ptw.grip_feedback[side]);
+  }
+
+  // feet on pegs: a small block on the frame under each sole
+  for (const char* side : sides) {
+    const ContactShape& foot =
+        body_->contact_shapes()[body_model_.segment_index(std::string("foot_") + side)];
+    dGeomGetAABB(foot.geom, bounds);
+    RigidPart peg;
+    peg.name = std::string("peg_") + side;
+    peg.contact_class = "ptw";
+    peg.kind = RigidPart::Kind::kBox;
+    peg.size_m = Eigen::Vector3d(0.08, 0.09, 0.03);
+    peg.centre_m = Eigen::Vector3d(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+                                   bounds[4] - 0.5 * peg.size_m.z() - 0.001);
+    const dGeomID geom = create_part_geom(ode_.space(), ptw.frame, peg, model.frame.com_m);
+    const std::size_t index = penalty_->add_shape(
+        {geom, ptw.frame, peg.contact_class, "ptw:" + peg.name, peg.half_thickness_m()});
+    ptw.frame_shapes.push_back(index);
+    ptw.peg_shapes.push_back(index);
+  }
+
+  // brakes: the deceleration asked of the whole machine and rider, 80 % front / 20 % rear
+  const double force = crash_.ptw_braking_g * kGravity_mps2 * (ptw.mass_kg + body_->mass_kg());
+  ptw.brake_torque_front_nm = 0.8 * force * model.front_wheel.parts.front().radius_m;
+  ptw.brake_torque_rear_nm = 0.2 * force * model.rear_wheel.parts.front().radius_m;
+}
+
+void CrashScene::place_pedestrian() {
+  body_->translate(Eigen::Vector3d(0.0, 0.0, 0.001 - body_->lowest_point_z_m()));
+}
+
+void CrashScene::build_vehicle() {
+  const VehicleModel& model = *vehicle_model_;
+  vehicle_ = dBodyCreate(ode_.world());
+  dBodySetKinematic(vehicle_);
+  vehicle_speed_mps_ = crash_.vehicle_kph * kKph_mps;
+
+  // where it starts: the gap ahead of what it will hit, plus the ground it covers while the
+  // rider settles
+  double target_x = 0.0;
+  double approach_s = 0.0;
+  double low = 0.0;
+  double high = 0.6;
+  if (ptw_) {
+    dReal bounds[6];
+    dGeomGetAABB(penalty_->shapes()[ptw_->tyre_shapes.back()].geom, bounds);
+    target_x = bounds[1];
+    approach_s = kSettle_s;
+    vehicle_direction_ = -1.0;
+  } else {
+    double rear = std::numeric_limits<double>::infinity();
+    for (const ContactShape& shape : body_->contact_shapes()) {
+      dReal bounds[6];
+      dGeomGetAABB(shape.geom, bounds);
+      rear = std::min(rear, bounds[0]);
+    }
+    target_x = rear;
+    vehicle_direction_ = 1.0;
+    low = 0.3;
+    high = 0.7;
+  }
+  const double closing = crash_.ptw_kph * kKph_mps + vehicle_speed_mps_;
+  const double front = model.front_x_m(low, high);
+  const double gap = kStartGap_m + closing * approach_s;
+  // the vehicle's frame: x forward along its driving direction, front at its origin
+  const Eigen::Matrix3d R_WV =
+      vehicle_direction_ < 0.0
+          ? Eigen::Matrix3d(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()))
+          : Eigen::Matrix3d::Identity();
+  // facing the rider, the vehicle's right is world +y: the offset moves it there
+  const Eigen::Vector3d origin(target_x - vehicle_direction_ * (gap + front), crash_.offset_m, 0.0);
+  set_pose(vehicle_, origin, R_WV);
+  dBodySetLinearVel(vehicle_, vehicle_direction_ * vehicle_speed_mps_, 0.0, 0.0);
+  for (const RigidPart& part : model.parts) {
+    const dGeomID geom = create_part_geom(ode_.space(), vehicle_, part, Eigen::Vector3d::Zero());
+    vehicle_shapes_.push_back(penalty_->add_shape(
+        {geom, vehicle_, part.contact_class, "vehicle:" + part.name, part.half_thickness_m()}));
+  }
+}
+
+void CrashScene::register_contacts() {
+  // the body against the road and its helmet against its chest (add_body_contacts), then
+  // against the vehicle and the motorcycle
+  const std::size_t first_body_shape = penalty_->shapes().size();
+  add_body_contacts(*penalty_, *body_, road_);
+  const std::size_t end_body_shape = penalty_->shapes().size();
+  for (std::size_t s = first_body_shape; s < end_body_shape; ++s) {
+    for (const std::size_t part : vehicle_shapes_) penalty_->add_pair(s, part);
+  }
+  if (!ptw_) return;
+  const Motorcycle& ptw = *ptw_;
+  // the motorcycle's contacts are soft for its mass: the coarse step holds them (the main
+  // impact runs at the fine step anyway, see run())
+  for (const std::size_t tyre : ptw.tyre_shapes) {
+    penalty_->add_pair(tyre, road_, PenaltyContacts::PairRole::kResting);
+    for (const std::size_t part : vehicle_shapes_)
+      penalty_->add_pair(tyre, part, PenaltyContacts::PairRole::kResting);
+  }
+  for (const std::size_t frame_part : ptw.frame_shapes) {
+    penalty_->add_pair(frame_part, road_, PenaltyContacts::PairRole::kResting);
+    for (const std::size_t part : vehicle_shapes_)
+      penalty_->add_pair(frame_part, part, PenaltyContacts::PairRole::kResting);
+  }
+  // the rider on the motorcycle: trunk and head on seat, tank and fairing, feet on the pegs; the
+  // thighs straddle the tank and the arms reach over it, so they are left out
+  for (std::size_t s = first_body_shape; s < end_body_shape; ++s) {
+    const std::string& name = penalty_->shapes()[s].name;
+    const bool foot = name.starts_with("foot_");
+    const bool trunk_or_head = name == "pelvis" || name == "abdomen" || name == "thorax" ||
+                               name == "neck" || name == "head" || name == "helmet";
+    for (const std::size_t part : ptw.frame_shapes) {
+      const bool peg =
+          std::find(ptw.peg_shapes.begin(), ptw.peg_shapes.end(), part) != ptw.peg_shapes.end();
+      if ((foot && peg) || (trunk_or_head && !peg))
+        penalty_->add_pair(s, part, PenaltyContacts::PairRole::kResting);
+    }
+  }
+}
+
+void CrashScene::apply_ptw_forces() {
+  Motorcycle& ptw = *ptw_;
+  // steering damper
+  const double steer_rate = dJointGetHingeAngleRate(ptw.steering);
+  dJointAddHingeTorque(ptw.steering, -ptw.steering_damping * steer_rate);
+  // brakes, against each wheel's spin relative to what carries it
+  const auto brake = [](dJointID axle, double torque_nm) {
+    if (torque_nm <= 0.0) return;
+    const double rate = dJointGetHingeAngleRate(axle);
+    dJointAddHingeTorque(axle, -torque_nm * std::tanh(rate / kBrakeSpinRegularisation_radps));
+  };
+  brake(ptw.front_axle, ptw.brake_torque_front_nm);
+  brake(ptw.rear_axle, ptw.brake_torque_rear_nm);
+  // the rider balances the machine until the crash
+  if (!first_vehicle_contact_s_) {
+    const Eigen::Matrix3d R_WF = rotation_of(ptw.frame);
+    const Eigen::Vector3d forward = R_WF.col(0);
+    const double roll = std::asin(std::clamp(R_WF(2, 1), -1.0, 1.0)) - kBalanceLean_rad;
+    const double roll_rate = vector_of(dBodyGetAngularVel(ptw.frame)).dot(forward);
+    const Eigen::Vector3d torque =
+        -(kBalanceStiffness_nmprad * roll + kBalanceDamping_nmsprad * roll_rate) * forward;
+    dBodyAddTorque(ptw.frame, torque.x(), torque.y(), torque.z());
+  }
+}
+
+void CrashScene::drive_vehicle(double time_s) {
+  if (vehicle_ == nullptr) return;
+  double speed = vehicle_speed_mps_;
+  if (first_vehicle_contact_s_) {
+    speed = std::max(0.0, vehicle_speed_mps_ - crash_.vehicle_braking_g * kGravity_mps2 *
+                                                   (time_s - *first_vehicle_contact_s_));
+  }
+  dBodySetLinearVel(vehicle_, vehicle_direction_ * speed, 0.0, 0.0);
+}
+
+void CrashScene::check_grips(double time_s) {
+  if (!ptw_) return;
+  Motorcycle& ptw = *ptw_;
+  for (std::size_t side = 0; side < 2; ++side) {
+    if (grip_release_s_[side]) continue;
+    const Eigen::Vector3d force = vector_of(ptw.grip_feedback[side].f1);
+    if (force.norm() > ptw_model_.grip_release_n) {
+      dJointDisable(ptw.grips[side]);
+      grip_release_s_[side] = time_s;
+    }
+  }
+}
+
+double CrashScene::dynamic_energy_j() const {
+  double energy = body_->kinetic_energy_j() + body_->potential_energy_j();
+  if (ptw_) {
+    for (dBodyID body : {ptw_->frame, ptw_->fork, ptw_->rear_wheel, ptw_->front_wheel}) {
+      dMass mass;
+      dBodyGetMass(body, &mass);
+      const Eigen::Vector3d velocity = vector_of(dBodyGetLinearVel(body));
+      const Eigen::Matrix3d R_WB = rotation_of(body);
+      const Eigen::Vector3d spin_B = R_WB.transpose() * vector_of(dBodyGetAngularVel(body));
+      const Eigen::Vector3d inertia(mass.I[0], mass.I[5], mass.I[10]);
+      energy += 0.5 * mass.mass * velocity.squaredNorm() +
+                0.5 * spin_B.dot(inertia.cwiseProduct(spin_B)) +
+                mass.mass * kGravity_mps2 * dBodyGetPosition(body)[2];
+    }
+  }
+  return energy;
+}
+
+bool CrashScene::body_at_rest() const { return body_->kinetic_energy_j() < kRestEnergy_j; }
+
+std::string CrashScene::non_finite_body() const {
+  for (std::size_t s = 0; s < body_->segment_count(); ++s) {
+    const dBodyID one = body_->body(s);
+    if (!vector_of(dBodyGetPosition(one)).allFinite() ||
+        !vector_of(dBodyGetLinearVel(one)).allFinite() ||
+        !vector_of(dBodyGetAngularVel(one)).allFinite())
+      return body_model_.segments()[s].name;
+  }
+  if (ptw_) {
+    for (dBodyID body : {ptw_->frame, ptw_->fork, ptw_->rear_wheel, ptw_->front_wheel}) {
+      if (!vector_of(dBodyGetPosition(body)).allFinite() ||
+          !vector_of(dBodyGetLinearVel(body)).allFinite())
+        return "motorcycle";
+    }
+  }
+  return {};
+}
+
+bool CrashScene::is_vehicle_shape(const std::string& name) const {
+  return name.starts_with("vehicle:");
+}
+
+CrashResult CrashScene::run() {
+  const double fine_s = crash_.step_s;
+  const auto total_samples = static_cast<std::size_t>(std::ceil(crash_.duration_s / fine_s - 1e-9));
+  const auto coarse = static_cast<std::size_t>(crash_.coarse_step_factor);
+  BodySensors sensors(*body_, fine_s, total_samples);
+  CrashResult result;
+  // contacts may begin within the next coarse step: the distance a fast body covers in it
+  const double fastest_mps = crash_.ptw_kph * kKph_mps + crash_.vehicle_kph * kKph_mps + 10.0;
+  const double margin_m = 0.01 + 2.0 * fastest_mps * fine_s * static_cast<double>(coarse);
+
+  const double start_energy_j = dynamic_energy_j();
+  const dBodyID pelvis = body_->body("pelvis");
+  Eigen::Vector3d pelvis_at_impact = vector_of(dBodyGetPosition(pelvis));
+  std::size_t logged = 0;
+  std::size_t sample = 0;
+  double next_check_s = kCheckInterval_s;
+  double resting_since_s = -1.0;  // when the body last came to rest, -1 while moving
+  penalty_->refresh_bounds();
+  penalty_->set_coarse_step(fine_s * static_cast<double>(coarse));
+  body_->set_stop_horizon(2.0 * fine_s * static_cast<double>(coarse));
+
+  while (sample < total_samples) {
+    const double time_s = static_cast<double>(sample) * fine_s;
+    // the fine step while anything hard is near, the coarse one otherwise
+    const bool main_impact =
+        first_vehicle_contact_s_ && time_s < *first_vehicle_contact_s_ + kFineAfterFirstContact_s;
+    std::size_t samples = 1;
+    if (coarse > 1 && !main_impact && !body_->near_a_stop() && !penalty_->stiff_for_coarse_step() &&
+        !penalty_->impact_near(margin_m, kApproachSpeed_mps))
+      samples = coarse;
+    samples = std::min(samples, total_samples - sample);
+    const double step_s = static_cast<double>(samples) * fine_s;
+
+    sensors.before_step();
+    body_->apply_passive_moments();
+    if (ptw_) apply_ptw_forces();
+    drive_vehicle(time_s);
+    penalty_->apply(time_s, step_s);
+    if (penalty_->excess().exceeded) {
+      const PenetrationExcess& excess = penalty_->excess();
+      result.status = "diverged";
+      result.message = fmt::format("{} penetrates {} by {:.4f} m at t = {:.4f} s (limit {:.4f} m)",
+                                   excess.a, excess.b, excess.depth_m, time_s, excess.limit_m);
+      break;
+    }
+    ode_.step(step_s);
+    sensors.after_step(step_s, samples);
+    sample += samples;
+    ++result.steps;
+    if (samples == 1) ++result.fine_steps;
+    check_grips(time_s + step_s);
+
+    // the first touch of the vehicle ends the alert posture and the balancing, and starts the
+    // vehicle's braking
+    const auto& log = penalty_->log();
+    for (; logged < log.size(); ++logged) {
+      const ContactEvent& event = log[logged];
+      if (!first_vehicle_contact_s_ && (is_vehicle_shape(event.a) || is_vehicle_shape(event.b))) {
+        first_vehicle_contact_s_ = event.start_s;
+        body_->set_tone(1.0);
+        pelvis_at_impact = vector_of(dBodyGetPosition(pelvis));
+      }
+    }
+
+    const double now_s = static_cast<double>(sample) * fine_s;
+    if (now_s + 1e-12 >= next_check_s || sample >= total_samples) {
+      next_check_s += kCheckInterval_s;
+      if (const std::string bad = non_finite_body(); !bad.empty()) {
+        result.status = "diverged";
+        result.message = fmt::format("{} state is not finite at t = {:.4f} s", bad, now_s);
+        break;
+      }
+      const double energy_j = dynamic_energy_j();
+      const double allowed_j = start_energy_j + penalty_->work_by_kinematic_j() +
+                               kEnergyAllowance_j +
+                               kEnergyAllowanceShare * std::abs(start_energy_j);
+      if (energy_j > allowed_j) {
+        result.status = "diverged";
+        result.message = fmt::format(
+            "energy grew to {:.0f} J by t = {:.4f} s, past the {:.0f} J at the start and the "
+            "{:.0f} J "
+            "the vehicle put in",
+            energy_j, now_s, start_energy_j, penalty_->work_by_kinematic_j());
+        break;
+      }
+      // at rest after the crash: the run is over
+      if (first_vehicle_contact_s_ && body_at_rest()) {
+        if (resting_since_s < 0.0) resting_since_s = now_s;
+        if (now_s - resting_since_s >= kRestHold_s) {
+          result.came_to_rest = true;
+          break;
+        }
+      } else {
+        resting_since_s = -1.0;
+      }
+    }
+  }
+
+  result.simulated_s = static_cast<double>(sample) * fine_s;
+  result.sensors = sensors.take();
+  result.sensors.truncate(sample);
+  result.contacts = penalty_->log();
+  result.max_penetration_m = penalty_->max_penetration_m();
+  result.vehicle_work_j = penalty_->work_by_kinematic_j();
+  result.first_vehicle_contact_s = first_vehicle_contact_s_;
+  result.grip_release_left_s = grip_release_s_[0];
+  result.grip_release_right_s = grip_release_s_[1];
+  result.head_rest_position_m = vector_of(dBodyGetPosition(body_->body("head")));
+  result.energy_start_j = start_energy_j;
+  result.energy_end_j = dynamic_energy_j();
+  if (ptw_) result.ptw_velocity_end_mps = vector_of(dBodyGetLinearVel(ptw_->frame));
+  Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
+  for (std::size_t s = 0; s < body_->segment_count(); ++s) {
+    dMass mass;
+    dBodyGetMass(body_->body(s), &mass);
+    momentum += mass.mass * vector_of(dBodyGetLinearVel(body_->body(s)));
+  }
+  result.body_velocity_end_mps = momentum / body_->mass_kg();
+  if (first_vehicle_contact_s_) {
+    const Eigen::Vector3d moved = vector_of(dBodyGetPosition(pelvis)) - pelvis_at_impact;
+    result.throw_distance_m = std::hypot(moved.x(), moved.y());
+  }
+  if (result.sensors.channels.front().values.size() >= 2) report_crash(result);
+  return result;
+}
+
+}  // namespace
+
+CrashScenario parse_crash_scenario(const std::string& text) {
+  if (text == "ptw-frontal") return CrashScenario::kPtwFrontal;
+  if (text == "pedestrian") return CrashScenario::kPedestrian;
+  throw std::invalid_argument(
+      fmt::format("unknown crash scenario '{}' (expected ptw-frontal or pedestrian)", text));
+}
+
+std::string to_string(CrashScenario scenario) {
+  return scenario == CrashScenario::kPtwFrontal ? "ptw-frontal" : "pedestrian";
+}
+
+void require_valid(const CrashCase& crash) {
+  require_range(crash.ptw_kph, 0.0, 150.0, "ptw_kph", "km/h");
+  require_range(crash.vehicle_kph, 0.0, 150.0, "vehicle_kph", "km/h");
+  require_range(crash.vehicle_braking_g, 0.0, 1.5, "vehicle_braking_g", "g");
+  require_range(crash.ptw_braking_g, 0.0, 1.2, "ptw_braking_g", "g");
+  require_range(crash.offset_m, -1.5, 1.5, "offset_m", "m");
+  require_range(crash.step_s, 1e-5, 1e-4, "step_s", "s");
+  require_range(static_cast<double>(crash.coarse_step_factor), 1.0, 20.0, "coarse_step_factor", "");
+  if (!(crash.duration_s > 0.0 && crash.duration_s <= 10.0))
+    throw std::invalid_argument(
+        fmt::format("duration_s {} s is outside (0, 10] s", crash.duration_s));
+  if (crash.joint_damping_nms_per_rad)
+    require_range(*crash.joint_damping_nms_per_rad, 0.0, 50.0, "joint_damping", "N m s/rad");
+  if (crash.contact_damping_nspm)
+    require_range(*crash.contact_damping_nspm, 0.0, 20000.0, "contact_damping", "N s/m");
+  if (crash.thorax_contact_damping_nspm)
+    require_range(*crash.thorax_contact_damping_nspm, 0.0, 20000.0, "thorax_contact_damping",
+                  "N s/m");
+  if (crash.scenario == CrashScenario::kPedestrian) {
+    if (crash.ptw_kph != 0.0)
+      throw std::invalid_argument("ptw_kph must be 0 for the pedestrian scenario");
+    if (crash.vehicle == "none")
+      throw std::invalid_argument("the pedestrian scenario needs a vehicle");
+  }
+  if (crash.vehicle.empty()) throw std::invalid_argument("vehicle must be named (or \"none\")");
+}
+
+CrashResult run_crash(const CrashCase& crash, const BodyModel& body, const ContactTable& contacts,
+                      const PtwModel& ptw) {
+  require_valid(crash);
+  CrashScene scene(crash, body, contacts, ptw);
+  return scene.run();
+}
+
+}  // namespace crashsweep::sim

@@ -1,0 +1,82 @@
+#pragma once
+
+// Reading [[part]] tables of the vehicle and motorcycle files. Private to crashsweep_sim.
+
+#include <string>
+#include <vector>
+
+#include <crashsweep/sim/rigid_part.hpp>
+
+#include "toml_fields.hpp"
+
+namespace crashsweep::sim::detail {
+
+inline Eigen::Vector3d vector3(const TomlFields& fields, const toml::table& table, const char* key,
+                               const std::string& context) {
+  const auto values = fields.numbers<3>(table, key, context);
+  return {values[0], values[1], values[2]};
+}
+
+inline double positive(const TomlFields& fields, const toml::table& table, const char* key,
+                       const std::string& context) {
+  const double value = fields.number(table, key, context);
+  if (!(value > 0.0)) fields.fail(*table.get(key), context, key, "must be positive");
+  return value;
+}
+
+/// One part: name, class, kind and the kind's keys (see RigidPart).
+inline RigidPart read_part(const TomlFields& fields, const toml::table& entry,
+                           const std::string& owner) {
+  const std::string name = fields.text(entry, "name", owner + ": part");
+  const std::string context = owner + ": part " + name;
+  const std::string kind = fields.text(entry, "kind", context);
+  RigidPart part;
+  if (kind == "box") {
+    fields.only(entry, {"name", "class", "kind", "centre_m", "size_m"}, context);
+    part.kind = RigidPart::Kind::kBox;
+    part.centre_m = vector3(fields, entry, "centre_m", context);
+    part.size_m = vector3(fields, entry, "size_m", context);
+    if (part.size_m.minCoeff() <= 0.0)
+      fields.fail(*entry.get("size_m"), context, "size_m", "edges must be positive");
+  } else if (kind == "slab") {
+    fields.only(entry, {"name", "class", "kind", "from_m", "to_m", "width_m", "thickness_m"},
+                context);
+    try {
+      part = slab_part(vector3(fields, entry, "from_m", context),
+                       vector3(fields, entry, "to_m", context),
+                       positive(fields, entry, "width_m", context),
+                       positive(fields, entry, "thickness_m", context));
+    } catch (const std::invalid_argument& error) {
+      fields.fail(*entry.get("to_m"), context, "to_m", error.what());
+    }
+  } else if (kind == "sphere") {
+    fields.only(entry, {"name", "class", "kind", "centre_m", "radius_m"}, context);
+    part.kind = RigidPart::Kind::kSphere;
+    part.centre_m = vector3(fields, entry, "centre_m", context);
+    part.radius_m = positive(fields, entry, "radius_m", context);
+  } else {
+    fields.fail(*entry.get("kind"), context, "kind",
+                fmt::format("unknown part kind '{}' (expected box, slab or sphere)", kind));
+  }
+  part.name = name;
+  part.contact_class = fields.text(entry, "class", context);
+  return part;
+}
+
+/// The array `key` of [[part]] tables in `table` (at least one).
+inline std::vector<RigidPart> read_parts(const TomlFields& fields, const toml::table& table,
+                                         const char* key, const std::string& owner) {
+  const toml::node& node = fields.required(table, key, owner);
+  const toml::array* entries = node.as_array();
+  if (entries == nullptr || entries->empty())
+    fields.fail(node, owner, key, "expected an array of part tables");
+  std::vector<RigidPart> parts;
+  for (const toml::node& item : *entries) {
+    const toml::table* entry = item.as_table();
+    if (entry == nullptr) fields.fail(item, owner, key, "expected a table");
+    parts.push_back(read_part(fields, *entry, owner));
+  }
+  return parts;
+}
+
+}  // namespace crashsweep::sim::detail

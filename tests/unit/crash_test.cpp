@@ -1,0 +1,273 @@
+// The crash scenarios: bookkeeping of a motorcycle coasting and braking, the rider staying on
+// it, the phases of an impact, determinism, convergence with the step, robustness over random
+// cases, and refusals of invalid cases and vehicle files.
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <crashsweep/sim/crash_case.hpp>
+#include <crashsweep/sim/ode_world.hpp>
+#include <crashsweep/sim/vehicle_model.hpp>
+
+#include "temp_dir.hpp"
+
+namespace crashsweep::sim {
+namespace {
+
+struct Models {
+  BodyModel body = BodyModel::load(model_data_dir() / "body_50th_male.toml");
+  ContactTable laws = ContactTable::load(model_data_dir() / "contact_laws.toml");
+  PtwModel ptw = PtwModel::load(model_data_dir() / "ptw_sport.toml");
+};
+
+const Models& models() {
+  static const Models shipped;
+  return shipped;
+}
+
+CrashResult run(const CrashCase& crash) {
+  return run_crash(crash, models().body, models().laws, models().ptw);
+}
+
+// the motorcycle and rider alone on the road for `duration_s`
+CrashCase coasting(double duration_s) {
+  CrashCase crash;
+  crash.vehicle = "none";
+  crash.ptw_kph = 50.0;
+  crash.duration_s = duration_s;
+  return crash;
+}
+
+TEST(CrashCase, ShippedModelsHaveTheirReferenceFigures) {
+  // thesis A1 / section 6.5: GSX-R1000 K1 class
+  EXPECT_NEAR(models().ptw.wheelbase_m(), 1.41, 1e-9);
+  EXPECT_NEAR(models().ptw.rear_wheel.parts.front().radius_m, 0.306, 1e-9);
+  EXPECT_NEAR(models().ptw.front_wheel.parts.front().radius_m, 0.290, 1e-9);
+  EXPECT_NEAR(models().ptw.mass_kg(), 175.5, 1e-9);
+  const auto vehicles = available_vehicles();
+  EXPECT_NE(std::find(vehicles.begin(), vehicles.end(), "van"), vehicles.end());
+  EXPECT_NE(std::find(vehicles.begin(), vehicles.end(), "estate"), vehicles.end());
+  // the van's front is tall and steep, the estate's low with a long bonnet
+  const VehicleModel van = load_vehicle("van");
+  const VehicleModel estate = load_vehicle("estate");
+  EXPECT_GT(van.front_x_m(1.0, 1.1), estate.front_x_m(1.0, 1.1) + 0.5);
+  EXPECT_NEAR(van.front_x_m(0.3, 0.6), 0.0, 1e-9);  // the bumper face
+}
+
+TEST(CrashCase, ACoastingMotorcycleKeepsItsMomentumAndEnergyAndItsRider) {
+  const CrashResult coast = run(coasting(1.0));
+  ASSERT_EQ(coast.status, "ok") << coast.message;
+  const double speed = 50.0 / 3.6;
+  // rolling on rigid wheels with no drag: the momentum of machine and rider together and their
+  // energy stay (the rider rocks on the seat, so each alone moves a little about the common speed)
+  const double ptw_mass = models().ptw.mass_kg();
+  const double body_mass = models().body.total_mass_kg() + 1.4;  // and the helmet
+  const double momentum =
+      ptw_mass * coast.ptw_velocity_end_mps.x() + body_mass * coast.body_velocity_end_mps.x();
+  EXPECT_NEAR(momentum, (ptw_mass + body_mass) * speed, 0.002 * (ptw_mass + body_mass) * speed);
+  EXPECT_NEAR(coast.ptw_velocity_end_mps.x(), speed, 0.01 * speed);
+  EXPECT_NEAR(coast.body_velocity_end_mps.x(), speed, 0.02 * speed);
+  EXPECT_NEAR(coast.energy_end_j, coast.energy_start_j, 0.005 * coast.energy_start_j);
+  // the rider stays seated: the pelvis never leaves the seat, nothing of the rider meets the road
+  bool seated_throughout = false;
+  for (const auto& event : coast.contacts) {
+    if (event.a == "pelvis" && event.b == "ptw:seat" && event.end_s < 0.0) seated_throughout = true;
+    EXPECT_FALSE(event.b == "road" && !event.a.starts_with("ptw:")) << event.a << " on the road";
+  }
+  EXPECT_TRUE(seated_throughout);
+  EXPECT_FALSE(coast.grip_release_left_s.has_value());
+  EXPECT_FALSE(coast.main_impact.has_value());
+}
+
+TEST(CrashCase, BrakingTakesOffTheSpeedAndTheEnergyTheBrakesAskFor) {
+  CrashCase crash = coasting(1.0);
+  crash.ptw_braking_g = 0.5;
+  const CrashResult braking = run(crash);
+  ASSERT_EQ(braking.status, "ok") << braking.message;
+  // v = v0 - a t for the whole machine and rider
+  const double expected = 50.0 / 3.6 - 0.5 * kGravity_mps2 * 1.0;
+  EXPECT_NEAR(braking.ptw_velocity_end_mps.x(), expected, 0.05 * expected);
+  EXPECT_NEAR(braking.body_velocity_end_mps.x(), expected, 0.05 * expected);
+  // the energy lost is the kinetic energy the speed change takes away (the brakes' work)
+  const double mass = models().ptw.mass_kg() + models().body.total_mass_kg() + 1.4;
+  const double lost = 0.5 * mass * ((50.0 / 3.6) * (50.0 / 3.6) - expected * expected);
+  EXPECT_NEAR(braking.energy_start_j - braking.energy_end_j, lost, 0.05 * lost);
+}
+
+TEST(CrashCase, StandingStillThereIsNoVehicleContact) {
+  CrashCase crash;
+  crash.ptw_kph = 0.0;
+  crash.vehicle_kph = 0.0;
+  crash.duration_s = 0.8;
+  const CrashResult still = run(crash);
+  ASSERT_EQ(still.status, "ok") << still.message;
+  EXPECT_FALSE(still.first_vehicle_contact_s.has_value());
+  EXPECT_FALSE(still.main_impact.has_value());
+  EXPECT_FALSE(still.floor_impact.has_value());
+  for (const auto& event : still.contacts) {
+    EXPECT_FALSE(event.a.starts_with("vehicle:") || event.b.starts_with("vehicle:"));
+  }
+}
+
+TEST(CrashCase, AFrontalImpactHasItsPhasesAndRuleOfThumbLoads) {
+  CrashCase crash;
+  crash.ptw_kph = 50.0;
+  crash.vehicle_kph = 30.0;
+  crash.duration_s = 0.8;
+  const CrashResult impact = run(crash);
+  ASSERT_EQ(impact.status, "ok") << impact.message;
+  ASSERT_TRUE(impact.first_vehicle_contact_s.has_value());
+  ASSERT_TRUE(impact.main_impact.has_value());
+  // the wheel meets the bumper first; the rider follows within tens of milliseconds
+  EXPECT_GT(impact.main_impact->start_s, *impact.first_vehicle_contact_s);
+  EXPECT_LT(impact.main_impact->start_s, *impact.first_vehicle_contact_s + 0.1);
+  EXPECT_NEAR(impact.main_impact->end_s - impact.main_impact->start_s, 0.150, 1e-9);
+  // a helmeted head into a van front at 80 km/h closing: hundreds of g, HIC in the thousands
+  EXPECT_GT(impact.main_impact->head.peak_g, 100.0);
+  EXPECT_GT(impact.main_impact->head.hic15.value, 500.0);
+  EXPECT_GE(impact.main_impact->head.hic15.t1_s, impact.main_impact->start_s);
+  EXPECT_GT(impact.thac.value, 0.0);
+  // the grips let go in the impact
+  EXPECT_TRUE(impact.grip_release_left_s.has_value());
+  EXPECT_GT(impact.vehicle_work_j, 0.0);
+}
+
+TEST(CrashCase, TwoRunsAreBitIdentical) {
+  CrashCase crash;
+  crash.duration_s = 0.6;
+  const CrashResult first = run(crash);
+  const CrashResult second = run(crash);
+  ASSERT_EQ(first.sensors.channels.size(), second.sensors.channels.size());
+  for (std::size_t i = 0; i < first.sensors.channels.size(); ++i) {
+    EXPECT_EQ(first.sensors.channels[i].values, second.sensors.channels[i].values)
+        << first.sensors.names[i];
+  }
+  ASSERT_EQ(first.contacts.size(), second.contacts.size());
+  ASSERT_TRUE(first.main_impact.has_value());
+  EXPECT_EQ(first.main_impact->head.hic15.value, second.main_impact->head.hic15.value);
+}
+
+TEST(CrashCase, HalvingTheStepChangesTheMainImpactHicByUnderFivePercent) {
+  CrashCase crash;
+  crash.duration_s = 0.55;
+  const CrashResult coarse = run(crash);
+  crash.step_s = 5e-5;
+  const CrashResult fine = run(crash);
+  ASSERT_TRUE(coarse.main_impact && fine.main_impact);
+  const double a = coarse.main_impact->head.hic15.value;
+  const double b = fine.main_impact->head.hic15.value;
+  EXPECT_LT(std::abs(a - b) / b, 0.05) << a << " vs " << b;
+}
+
+TEST(CrashCase, APedestrianIsHitThrownAndLandsOnTheRoad) {
+  CrashCase crash;
+  crash.scenario = CrashScenario::kPedestrian;
+  crash.ptw_kph = 0.0;
+  crash.vehicle_kph = 40.0;
+  crash.helmet = false;
+  crash.duration_s = 2.0;
+  const CrashResult hit = run(crash);
+  ASSERT_EQ(hit.status, "ok") << hit.message;
+  ASSERT_TRUE(hit.main_impact.has_value());
+  // the bumper meets a leg (thesis 6.1: the van's first contact), and later the head hits the
+  // vehicle
+  std::string bumper_first;
+  double head_on_vehicle_s = -1.0;
+  for (const auto& event : hit.contacts) {
+    if (bumper_first.empty() && event.b == "vehicle:bumper") bumper_first = event.a;
+    if (head_on_vehicle_s < 0.0 && event.a == "head" && event.b.starts_with("vehicle:"))
+      head_on_vehicle_s = event.start_s;
+  }
+  EXPECT_TRUE(bumper_first.starts_with("upper_leg") || bumper_first.starts_with("lower_leg"))
+      << bumper_first;
+  EXPECT_GT(head_on_vehicle_s, hit.main_impact->start_s);
+  EXPECT_GT(hit.throw_distance_m, 1.0);
+  EXPECT_FALSE(hit.first_road_contact.empty());
+}
+
+TEST(CrashCase, RandomCasesEndOkOrDivergedWithAReason) {
+  std::mt19937 random(2013);
+  std::uniform_real_distribution<double> speed(0.0, 90.0);
+  std::uniform_real_distribution<double> braking(0.0, 1.2);
+  std::uniform_real_distribution<double> offset(-1.0, 1.0);
+  std::uniform_real_distribution<double> damping(0.0, 2.0);
+#ifdef CRASHSWEEP_SANITIZED_BUILD
+  const int cases = 4;  // the sanitizers make each case some twenty times slower
+#else
+  const int cases = 24;
+#endif
+  for (int i = 0; i < cases; ++i) {
+    CrashCase crash;
+    crash.scenario = i % 6 == 5 ? CrashScenario::kPedestrian : CrashScenario::kPtwFrontal;
+    crash.ptw_kph = crash.scenario == CrashScenario::kPedestrian ? 0.0 : speed(random);
+    crash.vehicle_kph = speed(random);
+    crash.vehicle = i % 2 == 0 ? "van" : "estate";
+    crash.helmet = i % 3 != 0;
+    crash.vehicle_braking_g = braking(random);
+    crash.offset_m = offset(random);
+    crash.joint_damping_nms_per_rad = damping(random);
+    crash.duration_s = 1.0;
+    const CrashResult result = run(crash);
+    EXPECT_TRUE(result.status == "ok" || result.status == "diverged") << result.status;
+    if (result.status == "diverged") {
+      EXPECT_FALSE(result.message.empty());
+    }
+    EXPECT_GT(result.steps, 0U);
+    EXPECT_EQ(result.sensors.channels.front().values.size(),
+              static_cast<std::size_t>(std::llround(result.simulated_s / crash.step_s)));
+  }
+}
+
+TEST(CrashCase, InvalidCasesAreRefusedWithTheirRange) {
+  const auto message = [](const CrashCase& crash) {
+    try {
+      require_valid(crash);
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  CrashCase crash;
+  crash.ptw_kph = 400.0;
+  EXPECT_NE(message(crash).find("ptw_kph 400 km/h is outside [0, 150] km/h"), std::string::npos);
+  crash = CrashCase{};
+  crash.vehicle_braking_g = -0.1;
+  EXPECT_NE(message(crash).find("vehicle_braking_g"), std::string::npos);
+  crash = CrashCase{};
+  crash.step_s = 1e-3;
+  EXPECT_NE(message(crash).find("step_s"), std::string::npos);
+  crash = CrashCase{};
+  crash.scenario = CrashScenario::kPedestrian;
+  EXPECT_NE(message(crash).find("ptw_kph must be 0"), std::string::npos);
+  crash = CrashCase{};
+  crash.vehicle = "tram";
+  EXPECT_THROW((void)run(crash), std::invalid_argument);
+  EXPECT_THROW((void)parse_crash_scenario("rollover"), std::invalid_argument);
+}
+
+TEST(CrashCase, ACorruptedVehicleFileIsRefusedNamingLineAndKey) {
+  const testing::TempDir dir;
+  const auto file = dir.write("bus.toml", R"(name = "bus"
+description = "a bus"
+
+[[part]]
+name = "bumper"
+class = "bumper"
+kind = "box"
+centre_m = [-0.3, 0.0, 0.5]
+size_m = [0.6, 2.4, -0.3]
+)");
+  try {
+    (void)VehicleModel::load(file);
+    FAIL() << "a negative box edge was accepted";
+  } catch (const DataFileError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("bus.toml:9: vehicle bus: part bumper: size_m"), std::string::npos)
+        << message;
+  }
+}
+
+}  // namespace
+}  // namespace crashsweep::sim
