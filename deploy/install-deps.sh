@@ -18,6 +18,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # style checks
   clang-format clang-tidy
+  # scripts (run-clang-tidy, the thesis comparison)
+  python3
 )
 
 sudo_cmd=()

@@ -12,3 +12,8 @@ add_executable(crashsweep_body_bench body_bench.cpp)
 target_link_libraries(crashsweep_body_bench PRIVATE crashsweep_sim benchmark::benchmark)
 add_test(NAME bench.body_smoke COMMAND crashsweep_body_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.body_smoke PROPERTIES LABELS bench)
+
+add_executable(crashsweep_crash_bench crash_bench.cpp)
+target_link_libraries(crashsweep_crash_bench PRIVATE crashsweep_sim benchmark::benchmark)
+add_test(NAME bench.crash_smoke COMMAND crashsweep_crash_bench --benchmark_filter=ptw50)
+set_tests_properties(bench.crash_smoke PROPERTIES LABELS bench)

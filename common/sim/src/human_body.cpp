@@ -13,8 +13,9 @@
 namespace crashsweep::sim {
 namespace {
 
-// no ball joint swings further than this from its reference posture (the angles' pole is at 180°)
-constexpr double kSwingCone_rad = 160.0 * std::numbers::pi / 180.0;
+// no ball joint swings further than this from its reference posture (the angles' pole is at 180°,
+// and at 150° a swing's direction already turns twice as fast as the limb)
+constexpr double kSwingCone_rad = 150.0 * std::numbers::pi / 180.0;
 
 void set_rotation(dBodyID body, const Eigen::Matrix3d& R_WB) {
   dMatrix3 rotation{};
@@ -229,14 +230,17 @@ void HumanBody::apply_passive_moments() {
                                                rates[axis], built.neutral_rad[axis], tone_);
       }
       // a swing toward the pole of the angles (180°, where they flip) meets a cone stop first,
-      // whatever the box of ranges allows (a shoulder in flexion and abduction)
+      // whatever the box of ranges allows (a shoulder in flexion and abduction); beyond the cone
+      // only the swing's size is resisted: around the pole the direction of the swing turns
+      // faster than the limb (by θ / sin θ), so moments about it would be magnified
       const double swing = std::hypot(angles.x(), angles.y());
       if (swing > kSwingCone_rad) {
         const Eigen::Vector2d direction(angles.x() / swing, angles.y() / swing);
         const double rate = direction.dot(rates.head<2>());
-        moments.head<2>() -= (joint.stop_nm_per_rad * (swing - kSwingCone_rad) +
-                              joint.stop_damping_nms_per_rad * rate) *
-                             direction;
+        const double radial = direction.dot(moments.head<2>()) -
+                              joint.stop_nm_per_rad * (swing - kSwingCone_rad) -
+                              joint.stop_damping_nms_per_rad * rate;
+        moments.head<2>() = radial * direction;
       }
       moment_P = kinematics.torque(moments);
     }

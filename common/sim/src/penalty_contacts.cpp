@@ -20,6 +20,8 @@ constexpr double kCoarseStability = 0.25;
 // law there times this factor is added
 constexpr double kBottomingOnset = 0.5;
 constexpr double kBottomingStiffening = 20.0;
+// ... but never steeper than k h² / m = this (explicit stability and accuracy)
+constexpr double kBottomingStability = 0.1;
 // explicit friction stops at most this fraction of the slip per step (the mass at a contact
 // point of a spinning body is below the body's mass)
 constexpr double kFrictionStopFraction = 0.25;
@@ -117,7 +119,13 @@ void PenaltyContacts::apply(double time_s, double step_s) {
       if (pair.role != PairRole::kSelf && contact.depth > onset) {
         const double tangent =
             pair.law->stiffness * pair.law->exponent * std::pow(onset, pair.law->exponent - 1.0);
-        normal_force += kBottomingStiffening * tangent * (contact.depth - onset);
+        // as steep as the explicit step allows for the mass it stops
+        const double steepest =
+            pair.stopping_mass_kg > 0.0
+                ? kBottomingStability * pair.stopping_mass_kg / (step_s * step_s)
+                : kBottomingStiffening * tangent;
+        normal_force +=
+            std::min(kBottomingStiffening * tangent, steepest) * (contact.depth - onset);
       }
       std::array<double, 3> slip{};
       for (std::size_t k = 0; k < 3; ++k) slip[k] = relative[k] + closing * contact.normal[k];

@@ -1,0 +1,130 @@
+// `crashsweep simulate` for the crash scenarios as a user runs it: the JSON keys the service will
+// store, the Table 7-1 row, the channel files, refusals of invalid cases.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "process.hpp"
+#include "temp_dir.hpp"
+
+namespace crashsweep {
+namespace {
+
+using testing::run_process;
+using testing::TempDir;
+
+void expect_phase(const nlohmann::json& phase, const char* name) {
+  ASSERT_TRUE(phase.is_object()) << name;
+  for (const char* key : {"hic15", "hic36", "peak_g", "a3ms_g", "start_s"})
+    EXPECT_TRUE(phase.contains(key)) << name << "." << key;
+  EXPECT_TRUE(phase["hic15"].contains("value") && phase["hic15"].contains("t1") &&
+              phase["hic15"].contains("t2"));
+}
+
+TEST(CliCrash, PtwFrontalJsonHasEveryKeyTheServiceStores) {
+  const TempDir dir;
+  const auto channels = dir.path() / "channels";
+  const auto run =
+      run_process({CRASHSWEEP_BINARY, "simulate", "--scenario", "ptw-frontal", "--ptw-kph", "50",
+                   "--vehicle-kph", "30", "--vehicle", "van", "--helmet", "on", "--duration-s",
+                   "0.7", "--format", "json", "--channels", channels.string()},
+                  dir.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key : {"scenario",
+                          "ptw_kph",
+                          "vehicle_kph",
+                          "vehicle",
+                          "helmet",
+                          "vehicle_braking_g",
+                          "offset_m",
+                          "status",
+                          "message",
+                          "main_impact",
+                          "floor_impact",
+                          "thac",
+                          "chest_a3ms_g",
+                          "upper_neck",
+                          "femur_left_compression_n",
+                          "femur_right_compression_n",
+                          "head_peak_angular_acceleration_radps2",
+                          "head_gambit",
+                          "floor_contact_s",
+                          "first_road_contact",
+                          "head_rest_position_m",
+                          "throw_distance_m",
+                          "simulated_s",
+                          "cpu_s"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["status"], "ok");
+  EXPECT_EQ(json["ptw_kph"], 50.0);
+  EXPECT_EQ(json["helmet"], "on");
+  expect_phase(json["main_impact"], "main_impact");
+  EXPECT_GT(json["cpu_s"].get<double>(), 0.0);
+  EXPECT_NEAR(json["simulated_s"].get<double>(), 0.7, 1e-9);
+
+  // the head channel, read back by `crashsweep criteria`, has the run's peak somewhere in it
+  for (const char* file :
+       {"head_acceleration.csv", "head_rotation.csv", "body.csv", "contacts.csv"})
+    EXPECT_TRUE(std::filesystem::exists(channels / file)) << file;
+  const auto criteria =
+      run_process({CRASHSWEEP_BINARY, "criteria", (channels / "head_acceleration.csv").string(),
+                   "--format", "json"},
+                  dir.path());
+  ASSERT_EQ(criteria.exit_code, 0) << criteria.err;
+  const auto whole = nlohmann::json::parse(criteria.out);
+  EXPECT_GE(whole["peak_g"].get<double>(), json["main_impact"]["peak_g"].get<double>() - 1e-6);
+}
+
+TEST(CliCrash, TheTableReadsLikeARowOfThesisTable71) {
+  const TempDir dir;
+  const auto run = run_process({CRASHSWEEP_BINARY, "simulate", "--scenario", "ptw-frontal",
+                                "--ptw-kph", "30", "--vehicle-kph", "30", "--duration-s", "0.5"},
+                               dir.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("Velocity (kph) PTW-vehicle"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("Main impact (with vehicle)"), std::string::npos);
+  EXPECT_NE(run.out.find("Secondary impact (with floor)"), std::string::npos);
+  EXPECT_NE(run.out.find("30-30 van, helmet on"), std::string::npos) << run.out;
+}
+
+TEST(CliCrash, APedestrianCaseRuns) {
+  const TempDir dir;
+  const auto run = run_process({CRASHSWEEP_BINARY, "simulate", "--scenario", "pedestrian",
+                                "--vehicle-kph", "40", "--duration-s", "0.4", "--format", "json"},
+                               dir.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["scenario"], "pedestrian");
+  EXPECT_EQ(json["helmet"], "off");
+  expect_phase(json["main_impact"], "main_impact");
+}
+
+TEST(CliCrash, InvalidCasesExitTwoWithTheRangeAndPrintNothing) {
+  const TempDir dir;
+  struct Bad {
+    std::vector<std::string> arguments;
+    const char* expected;
+  };
+  const std::vector<Bad> bad{
+      {{"--scenario", "ptw-frontal", "--ptw-kph", "400"}, "ptw_kph 400 km/h is outside [0, 150]"},
+      {{"--scenario", "ptw-frontal", "--vehicle", "tram"},
+       "unknown vehicle 'tram' (available: estate, van)"},
+      {{"--scenario", "pedestrian", "--ptw-kph", "30"}, "ptw_kph must be 0"},
+      {{"--scenario", "ptw-frontal", "--helmet", "maybe"}, "--helmet"},
+      {{"--scenario", "ptw-frontal", "--duration-s", "20"}, "duration_s 20 s is outside (0, 10]"}};
+  for (const Bad& one : bad) {
+    std::vector<std::string> arguments{CRASHSWEEP_BINARY, "simulate"};
+    arguments.insert(arguments.end(), one.arguments.begin(), one.arguments.end());
+    const auto run = run_process(arguments, dir.path());
+    EXPECT_EQ(run.exit_code, 2) << one.expected;
+    EXPECT_NE(run.err.find(one.expected), std::string::npos) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+  }
+}
+
+}  // namespace
+}  // namespace crashsweep
