@@ -1,3 +1,5 @@
+add_subdirectory(datafile)
 add_subdirectory(criteria)
 add_subdirectory(channels)
 add_subdirectory(sim)
+add_subdirectory(planar)

@@ -8,3 +8,4 @@ cmake --build build/release -j "$(nproc)"
 build/release/tests/bench/crashsweep_criteria_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 build/release/tests/bench/crashsweep_body_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 build/release/tests/bench/crashsweep_crash_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+build/release/tests/bench/crashsweep_ride_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

@@ -25,7 +25,9 @@ if [ "${CRASHSWEEP_TIDY:-${CI:-}}" = "1" ] || [ "${CI:-}" = "true" ]; then
 fi
 
 echo "== sanitizers (ASan + UBSan)" >&2
-cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCRASHSWEEP_SANITIZE=ON \
+# optimised (-O2 with debug information): the sanitizers check the code as it ships, and the physics
+# tests run several times faster than at -O0
+cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCRASHSWEEP_SANITIZE=ON \
   -DCRASHSWEEP_WERROR=ON -DCRASHSWEEP_BUILD_BENCH=OFF >/dev/null
 cmake --build build/sanitize -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \

@@ -13,12 +13,13 @@ add_executable(crashsweep_unit_tests
   unit/head_drop_test.cpp
   unit/body_model_test.cpp
   unit/human_body_test.cpp
-  unit/crash_test.cpp)
+  unit/crash_test.cpp
+  unit/planar_test.cpp)
 # the window helper is private to the criteria library; its test reaches in
 target_include_directories(crashsweep_unit_tests PRIVATE support ${PROJECT_SOURCE_DIR}/common/criteria/src)
 # the crash tests run fewer random cases under the sanitizers (each case is far slower there)
 target_compile_definitions(crashsweep_unit_tests PRIVATE $<$<BOOL:${CRASHSWEEP_SANITIZE}>:CRASHSWEEP_SANITIZED_BUILD>)
-target_link_libraries(crashsweep_unit_tests PRIVATE crashsweep_criteria crashsweep_channels crashsweep_sim fmt::fmt GTest::gtest_main)
+target_link_libraries(crashsweep_unit_tests PRIVATE crashsweep_criteria crashsweep_channels crashsweep_sim crashsweep_planar fmt::fmt GTest::gtest_main)
 crashsweep_apply_warnings(crashsweep_unit_tests)
 gtest_discover_tests(crashsweep_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -26,7 +27,7 @@ gtest_discover_tests(crashsweep_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS
 set(CRASHSWEEP_DDS_CONFIG "file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml")
 
 add_executable(crashsweep_cli_tests integration/cli_criteria_test.cpp integration/cli_simulate_test.cpp
-  integration/cli_crash_test.cpp)
+  integration/cli_crash_test.cpp integration/cli_ride_test.cpp)
 target_include_directories(crashsweep_cli_tests PRIVATE support)
 target_compile_definitions(crashsweep_cli_tests PRIVATE CRASHSWEEP_BINARY="$<TARGET_FILE:crashsweep>")
 target_link_libraries(crashsweep_cli_tests PRIVATE fmt::fmt nlohmann_json::nlohmann_json GTest::gtest_main)

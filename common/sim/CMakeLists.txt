@@ -19,6 +19,6 @@ add_library(crashsweep_sim STATIC
 target_include_directories(crashsweep_sim PUBLIC include)
 target_compile_definitions(crashsweep_sim PRIVATE CRASHSWEEP_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(crashsweep_sim
-  PUBLIC crashsweep_criteria PkgConfig::ODE Eigen3::Eigen
+  PUBLIC crashsweep_criteria crashsweep_datafile PkgConfig::ODE Eigen3::Eigen
   PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
 crashsweep_apply_warnings(crashsweep_sim)

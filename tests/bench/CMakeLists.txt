@@ -17,3 +17,8 @@ add_executable(crashsweep_crash_bench crash_bench.cpp)
 target_link_libraries(crashsweep_crash_bench PRIVATE crashsweep_sim benchmark::benchmark)
 add_test(NAME bench.crash_smoke COMMAND crashsweep_crash_bench --benchmark_filter=ptw50)
 set_tests_properties(bench.crash_smoke PROPERTIES LABELS bench)
+
+add_executable(crashsweep_ride_bench ride_bench.cpp)
+target_link_libraries(crashsweep_ride_bench PRIVATE crashsweep_planar benchmark::benchmark)
+add_test(NAME bench.ride_smoke COMMAND crashsweep_ride_bench --benchmark_min_time=0.01 --benchmark_filter=adams)
+set_tests_properties(bench.ride_smoke PROPERTIES LABELS bench)

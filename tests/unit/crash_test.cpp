@@ -134,6 +134,24 @@ TEST(CrashCase, AFrontalImpactHasItsPhasesAndRuleOfThumbLoads) {
   EXPECT_GT(impact.vehicle_work_j, 0.0);
 }
 
+TEST(CrashCase, AnOffsetMovesTheHeadImpactToTheAPillar) {
+  // thesis 7.3: the same crash half a car's width off centre puts the helmet on the A-pillar
+  const auto helmet_on_pillar = [](double offset_m) {
+    CrashCase crash;
+    crash.vehicle = "estate";
+    crash.offset_m = offset_m;
+    crash.duration_s = 0.45;
+    const CrashResult result = run(crash);
+    EXPECT_EQ(result.status, "ok") << result.message;
+    for (const auto& event : result.contacts) {
+      if (event.a == "helmet" && event.b.starts_with("vehicle:a_pillar")) return true;
+    }
+    return false;
+  };
+  EXPECT_FALSE(helmet_on_pillar(0.0));
+  EXPECT_TRUE(helmet_on_pillar(0.8));
+}
+
 TEST(CrashCase, TwoRunsAreBitIdentical) {
   CrashCase crash;
   crash.duration_s = 0.6;

@@ -7,10 +7,9 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include <crashsweep/datafile/toml_fields.hpp>
 #include <crashsweep/sim/body_model.hpp>
 #include <crashsweep/sim/contact_table.hpp>
-
-#include "toml_fields.hpp"
 
 namespace crashsweep::sim {
 namespace {
@@ -64,7 +63,7 @@ class BodyReader {
   Joint read_joint(const toml::table& entry, std::string& name, bool& mirror) const;
   void check_segment(const Segment& segment, const toml::table& entry) const;
 
-  detail::TomlFields fields_;
+  datafile::TomlFields fields_;
 };
 
 SegmentShape BodyReader::read_shape(const toml::table& entry, const std::string& context) const {

@@ -4,9 +4,8 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <crashsweep/datafile/toml_fields.hpp>
 #include <crashsweep/sim/contact_table.hpp>
-
-#include "toml_fields.hpp"
 
 namespace crashsweep::sim {
 namespace {
@@ -18,7 +17,7 @@ std::pair<std::string, std::string> ordered(const std::string& a, const std::str
 }  // namespace
 
 ContactTable ContactTable::load(const std::filesystem::path& path) {
-  const detail::TomlFields fields(path);
+  const datafile::TomlFields fields(path);
   const toml::table document = fields.parse();
   const toml::array* pairs = document["pair"].as_array();
   if (pairs == nullptr) fields.fail(document, "", "pair", "expected an array of [[pair]] tables");

@@ -5,11 +5,12 @@
 #include <string>
 #include <vector>
 
+#include <crashsweep/datafile/toml_fields.hpp>
 #include <crashsweep/sim/rigid_part.hpp>
 
-#include "toml_fields.hpp"
-
 namespace crashsweep::sim::detail {
+
+using datafile::TomlFields;
 
 inline Eigen::Vector3d vector3(const TomlFields& fields, const toml::table& table, const char* key,
                                const std::string& context) {

@@ -9,7 +9,7 @@
 namespace crashsweep::sim {
 namespace {
 
-PtwBody read_body(const detail::TomlFields& fields, const toml::table& document, const char* key,
+PtwBody read_body(const datafile::TomlFields& fields, const toml::table& document, const char* key,
                   bool needs_parts) {
   const std::string context = std::string("ptw body ") + key;
   const toml::node& node = fields.required(document, key, "");
@@ -34,7 +34,7 @@ PtwBody read_body(const detail::TomlFields& fields, const toml::table& document,
 }  // namespace
 
 PtwModel PtwModel::load(const std::filesystem::path& path) {
-  const detail::TomlFields fields(path);
+  const datafile::TomlFields fields(path);
   const toml::table document = fields.parse();
   fields.only(document,
               {"name", "description", "rake_deg", "steering_axis_m", "steering_damping_nms_per_rad",

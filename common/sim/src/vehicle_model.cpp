@@ -30,7 +30,7 @@ std::vector<Eigen::Vector3d> corners(const RigidPart& part) {
 }  // namespace
 
 VehicleModel VehicleModel::load(const std::filesystem::path& path) {
-  const detail::TomlFields fields(path);
+  const datafile::TomlFields fields(path);
   const toml::table document = fields.parse();
   fields.only(document, {"name", "description", "part"}, "");
   VehicleModel vehicle;

@@ -5,6 +5,7 @@
 
 #include "criteria_command.hpp"
 #include "exit_code.hpp"
+#include "ride_command.hpp"
 #include "simulate_command.hpp"
 
 int main(int argc, char** argv) {
@@ -77,6 +78,24 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"table", "json"}))
       ->capture_default_str();
 
+  // crashsweep ride [--manoeuvre FILE] ...
+  RideOptions ride_options;
+  CLI::App* ride_command = app.add_subcommand(
+      "ride", "The planar ride model of the thesis (chapter 5, appendix A1) through a manoeuvre");
+  ride_command->add_option("--manoeuvre", ride_options.manoeuvre,
+                           "TOML file of [[phase]] start_s, end_s, acceleration_mps2, front_share "
+                           "(default: the thesis's A1.4.1)");
+  ride_command->add_option("--duration-s", ride_options.duration_s,
+                           "simulated time, s (default 20)");
+  ride_command->add_option("--out", ride_options.out_dir,
+                           "write ride.csv and the six plots of thesis Figures A2-A7 (SVG) here");
+  ride_command->add_option("--method", ride_options.method, "CVODE method")
+      ->check(CLI::IsMember({"adams", "bdf"}))
+      ->capture_default_str();
+  ride_command->add_option("--format", ride_options.format, "output format")
+      ->check(CLI::IsMember({"table", "json"}))
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -86,5 +105,6 @@ int main(int argc, char** argv) {
 
   if (criteria_command->parsed()) return run_criteria(criteria, std::cout, std::cerr);
   if (simulate_command->parsed()) return run_simulate(simulate, std::cout, std::cerr);
+  if (ride_command->parsed()) return run_ride_command(ride_options, std::cout, std::cerr);
   return kExitInvalidInput;
 }

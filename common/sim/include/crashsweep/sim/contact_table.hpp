@@ -6,15 +6,13 @@
 #include <string>
 #include <utility>
 
+#include <crashsweep/datafile/toml_fields.hpp>
 #include <crashsweep/sim/contact_law.hpp>
 
 namespace crashsweep::sim {
 
 /// A model data file that cannot be used: what() reads "FILE:LINE: key: reason".
-class DataFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using DataFileError = datafile::DataFileError;
 
 /// Contact laws per unordered pair of contact classes ("head", "helmet", "rigid", "road", ...).
 class ContactTable {

@@ -1,20 +1,25 @@
 #pragma once
 
-// Reading typed fields out of the model data files with errors that name file, line and key.
-// Private to crashsweep_sim.
+// Reading typed fields out of TOML data files with errors that name file, line and key.
 
 #include <array>
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include <crashsweep/sim/contact_table.hpp>
+namespace crashsweep::datafile {
 
-namespace crashsweep::sim::detail {
+/// A data file that cannot be used: what() reads "FILE:LINE: key: reason".
+class DataFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Reads one data file and names the place of every problem in it.
 class TomlFields {
@@ -99,4 +104,4 @@ class TomlFields {
   std::filesystem::path path_;
 };
 
-}  // namespace crashsweep::sim::detail
+}  // namespace crashsweep::datafile

@@ -1,0 +1,192 @@
+#include "ride_command.hpp"
+
+#include <ctime>
+#include <fstream>
+#include <ostream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include <crashsweep/datafile/toml_fields.hpp>
+#include <crashsweep/planar/ride_simulation.hpp>
+
+#include "exit_code.hpp"
+#include "svg_plot.hpp"
+
+namespace crashsweep::cli {
+namespace {
+
+double process_cpu_s() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// the bodies whose motion the thesis plots (Figures A2-A7)
+constexpr const char* kShown[] = {"frame", "trunk", "head"};
+
+std::string settings_table(const planar::RideSettings& settings, const planar::Manoeuvre& m,
+                           const std::string& method) {
+  // the thesis's own summary table (A1.2.1)
+  std::string text = fmt::format("{:<22}{:<8}{}\n", "VARIABLES", "UNITS", "VALUE");
+  text += fmt::format("{:<22}{:<8}{:g}\n", "Time simulated", "s", m.duration_s);
+  text += fmt::format("{:<22}{:<8}{:.1f}\n", "Sample frequency", "Hz",
+                      1.0 / settings.output_interval_s);
+  text += fmt::format("{:<22}{:<8}{:.3f}\n", "Maximum Step", "ms", 1e3 * settings.max_step_s);
+  text +=
+      fmt::format("{:<22}{:<8}{:.3E}\n", "Relative Tolerance", "-", settings.relative_tolerance);
+  text +=
+      fmt::format("{:<22}{:<8}{:.3E}\n", "Absolute Tolerance", "-", settings.absolute_tolerance);
+  text +=
+      fmt::format("{:<22}{:<8}{}\n", "Method", "-", method == "bdf" ? "CVODE BDF" : "CVODE Adams");
+  return text;
+}
+
+void write_outputs(const std::filesystem::path& dir, const planar::RideModel& model,
+                   const planar::RideResult& ride, const Eigen::VectorXd& settled) {
+  std::filesystem::create_directories(dir);
+  std::ofstream csv(dir / "ride.csv");
+  csv << "time";
+  for (const char* body : kShown) {
+    for (const char* quantity : {"x", "y", "theta", "vx", "vy", "omega", "ax", "ay", "alpha"})
+      csv << ',' << body << '_' << quantity;
+  }
+  csv << '\n';
+  std::vector<double> time;
+  std::vector<std::vector<double>> series(9);  // frame x, y; trunk x, y, θ; head x, y, θ; frame θ
+  for (const auto& sample : ride.samples) {
+    csv << fmt::format("{:.4f}", sample.time_s);
+    for (const char* body : kShown) {
+      const auto c = static_cast<Eigen::Index>(3 * model.body_index(body));
+      for (int k = 0; k < 3; ++k) csv << fmt::format(",{:.9g}", sample.q[c + k]);
+      for (int k = 0; k < 3; ++k) csv << fmt::format(",{:.9g}", sample.v[c + k]);
+      for (int k = 0; k < 3; ++k) csv << fmt::format(",{:.9g}", sample.a[c + k]);
+    }
+    csv << '\n';
+    time.push_back(sample.time_s);
+    const auto offset = [&](const char* body, int k) {
+      const auto c = static_cast<Eigen::Index>(3 * model.body_index(body)) + k;
+      return sample.q[c] - settled[c];
+    };
+    series[0].push_back(1e3 * offset("frame", 0));
+    series[1].push_back(1e3 * offset("frame", 1));
+    series[2].push_back(1e3 * offset("trunk", 0));
+    series[3].push_back(1e3 * offset("trunk", 1));
+    series[4].push_back(offset("trunk", 2) * 180.0 / 3.14159265358979323846);
+    series[5].push_back(1e3 * offset("head", 0));
+    series[6].push_back(1e3 * offset("head", 1));
+    series[7].push_back(offset("head", 2) * 180.0 / 3.14159265358979323846);
+  }
+  if (!csv) throw std::runtime_error("cannot write " + (dir / "ride.csv").string());
+  // the six plots of thesis Figures A2 to A7, about the settled position
+  write_svg_plot(dir / "frame_x.svg", "Frame oscillation in xx", "displacement (mm)", time,
+                 {{"frame x", series[0]}});
+  write_svg_plot(dir / "frame_y.svg", "Frame oscillation in yy", "displacement (mm)", time,
+                 {{"frame y", series[1]}});
+  write_svg_plot(dir / "trunk_translation.svg", "Trunk oscillation (translational)",
+                 "displacement (mm)", time, {{"trunk x", series[2]}, {"trunk y", series[3]}});
+  write_svg_plot(dir / "trunk_rotation.svg", "Trunk oscillation (rotational)", "rotation (deg)",
+                 time, {{"trunk", series[4]}});
+  write_svg_plot(dir / "head_translation.svg", "Head oscillation (translational)",
+                 "displacement (mm)", time, {{"head x", series[5]}, {"head y", series[6]}});
+  write_svg_plot(dir / "head_rotation.svg", "Head oscillation (rotational)", "rotation (deg)", time,
+                 {{"head", series[7]}});
+}
+
+}  // namespace
+
+nlohmann::ordered_json ride(const RideOptions& options) {
+  if (options.method != "adams" && options.method != "bdf")
+    throw std::invalid_argument("--method must be adams or bdf");
+  planar::Manoeuvre manoeuvre = options.manoeuvre.empty()
+                                    ? planar::Manoeuvre::thesis_a1()
+                                    : planar::Manoeuvre::load(options.manoeuvre);
+  if (options.duration_s) {
+    if (!(*options.duration_s > 0.0 && *options.duration_s <= 600.0))
+      throw std::invalid_argument(
+          fmt::format("--duration-s {} is outside (0, 600] s", *options.duration_s));
+    manoeuvre.duration_s = *options.duration_s;
+    std::erase_if(manoeuvre.phases, [&](const planar::ManoeuvrePhase& phase) {
+      return phase.start_s >= manoeuvre.duration_s;
+    });
+    for (auto& phase : manoeuvre.phases) phase.end_s = std::min(phase.end_s, manoeuvre.duration_s);
+  }
+  const planar::RideModel model =
+      planar::RideModel::load(planar::ride_data_dir() / "ride_model.toml");
+  planar::RideSettings settings;
+  settings.method = options.method == "bdf" ? planar::RideSettings::Method::kBdf
+                                            : planar::RideSettings::Method::kAdams;
+
+  const double cpu_start = process_cpu_s();
+  const planar::RideResult result = planar::run_ride(model, manoeuvre, settings);
+  const double cpu_s = process_cpu_s() - cpu_start;
+
+  // oscillations are measured about where the model sat before the first input
+  const auto switches = manoeuvre.switch_times();
+  const double settled_at = switches.empty() ? manoeuvre.duration_s : switches.front();
+  Eigen::VectorXd settled = result.samples.back().q;
+  for (const auto& sample : result.samples) {
+    if (sample.time_s <= settled_at + 1e-9) settled = sample.q;
+  }
+
+  nlohmann::ordered_json json;
+  json["status"] = result.status;
+  json["message"] = result.message;
+  json["method"] = options.method;
+  json["simulated_s"] = result.simulated_s;
+  json["cpu_s"] = cpu_s;
+  json["steps"] = result.statistics.steps;
+  json["rhs_evaluations"] = result.statistics.rhs_evaluations;
+  json["error_test_failures"] = result.statistics.error_test_failures;
+  json["max_constraint_drift_m"] = result.max_constraint_drift_m;
+  json["assembly_correction_m"] = result.assembly_correction_m;
+  json["settled_at_s"] = settled_at;
+  for (const char* body : kShown) {
+    const auto c = static_cast<Eigen::Index>(3 * model.body_index(body));
+    double dx = 0.0;
+    double dy = 0.0;
+    double rotation = 0.0;
+    for (const auto& sample : result.samples) {
+      if (sample.time_s < settled_at) continue;
+      dx = std::max(dx, std::abs(sample.q[c] - settled[c]));
+      dy = std::max(dy, std::abs(sample.q[c + 1] - settled[c + 1]));
+      rotation = std::max(rotation, std::abs(sample.q[c + 2] - settled[c + 2]));
+    }
+    json[fmt::format("{}_peak_dx_m", body)] = dx;
+    json[fmt::format("{}_peak_dy_m", body)] = dy;
+    json[fmt::format("{}_peak_rotation_rad", body)] = rotation;
+  }
+  json["settings"] = settings_table(settings, manoeuvre, options.method);
+  if (!options.out_dir.empty()) write_outputs(options.out_dir, model, result, settled);
+  return json;
+}
+
+int run_ride_command(const RideOptions& options, std::ostream& out, std::ostream& err) {
+  nlohmann::ordered_json result;
+  try {
+    result = ride(options);
+  } catch (const std::invalid_argument& error) {
+    err << "crashsweep ride: " << error.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const datafile::DataFileError& error) {
+    err << "crashsweep ride: " << error.what() << '\n';
+    return kExitInvalidInput;
+  }
+  const std::string settings = result["settings"].get<std::string>();
+  result.erase("settings");
+  if (options.format == "json") {
+    out << result.dump(2) << '\n';
+  } else {
+    out << settings << '\n';
+    for (const auto& [key, value] : result.items()) {
+      const std::string shown = value.is_string() ? value.get<std::string>()
+                                : value.is_number_float()
+                                    ? fmt::format("{:.6g}", value.get<double>())
+                                    : value.dump();
+      out << fmt::format("{:<30}{}\n", key, shown);
+    }
+  }
+  return result["status"] == "ok" ? kExitOk : kExitCasesFailed;
+}
+
+}  // namespace crashsweep::cli
