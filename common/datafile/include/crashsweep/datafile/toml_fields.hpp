@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include <fmt/format.h>
@@ -30,6 +31,16 @@ class TomlFields {
   [[nodiscard]] toml::table parse() const {
     try {
       return toml::parse_file(path_.string());
+    } catch (const toml::parse_error& error) {
+      throw DataFileError(
+          fmt::format("{}:{}: {}", path_.string(), error.source().begin.line, error.description()));
+    }
+  }
+
+  /// Parses `text` as if it were the file. Throws DataFileError "FILE:LINE: reason".
+  [[nodiscard]] toml::table parse_text(std::string_view text) const {
+    try {
+      return toml::parse(text, path_.string());
     } catch (const toml::parse_error& error) {
       throw DataFileError(
           fmt::format("{}:{}: {}", path_.string(), error.source().begin.line, error.description()));

@@ -1,0 +1,5 @@
+# the summary store: SQLite in WAL mode, jobs, cases by canonical key, results (DESIGN 3.4)
+add_library(crashsweep_store STATIC src/store.cpp)
+target_include_directories(crashsweep_store PUBLIC include)
+target_link_libraries(crashsweep_store PUBLIC crashsweep_study PRIVATE SQLite::SQLite3 fmt::fmt nlohmann_json::nlohmann_json)
+crashsweep_apply_warnings(crashsweep_store)

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <crashsweep/study/parameters.hpp>
+
+namespace crashsweep::study {
+
+/// A sweep job (DESIGN 3.2) expanded into its cases.
+struct Job {
+  std::string name;
+  std::string scenario;
+  std::string spec_text;              ///< the file as written (stored with the job)
+  std::vector<std::string> swept;     ///< the parameters the sweep varies, in file order
+  std::vector<CaseParameters> cases;  ///< every parameter of every case, defaults filled in
+};
+
+/// The most cases one job may expand to.
+inline constexpr std::size_t kMaxCasesPerJob = 100000;
+
+/// Reads and expands a job file: `name`, `scenario`, `[defaults]` (any case parameter),
+/// `[sweep]` (lists, crossed: the cartesian product in file order), `[sweep.zip]` (lists of equal
+/// length, taken together, then crossed with the rest). Refuses unknown keys, wrong types,
+/// NaN/inf, values out of range, empty lists, a parameter given in two places, zipped lists of
+/// different lengths and a job of more than kMaxCasesPerJob cases. Throws
+/// datafile::DataFileError "FILE:LINE: key: reason" before anything runs.
+Job load_job(const std::filesystem::path& path);
+
+/// The same from text (what a coordinator receives); `origin` names it in errors.
+Job parse_job(const std::string& text, const std::string& origin);
+
+}  // namespace crashsweep::study

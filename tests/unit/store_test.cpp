@@ -1,0 +1,133 @@
+// The summary store: jobs and cases in, results recorded once, reuse across jobs by case key,
+// late results of superseded attempts ignored, and a reopened store resuming where it stopped.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include <crashsweep/store/store.hpp>
+
+#include "temp_dir.hpp"
+
+namespace crashsweep::store {
+namespace {
+
+std::filesystem::path job_path(const char* name) {
+  return std::filesystem::path(CRASHSWEEP_SOURCE_DIR) / "jobs" / name;
+}
+
+CaseOutcome outcome(std::int64_t job, std::int64_t index, double hic, std::int64_t attempt = 1) {
+  CaseOutcome result;
+  result.job_id = job;
+  result.case_index = index;
+  result.attempt = attempt;
+  result.worker = "w1";
+  result.hic15_main = hic;
+  result.peak_g_main = hic / 10.0;
+  result.cpu_s = 0.5;
+  return result;
+}
+
+TEST(Store, AJobsCasesGetExactlyOneResultEach) {
+  const testing::TempDir dir;
+  Store store(dir.path() / "crashsweep.db");
+  const study::Job table = study::load_job(job_path("thesis-table-7-1.toml"));
+  const JobSummary job = store.create_job(table, "model-1");
+  EXPECT_EQ(job.cases, 9);
+  EXPECT_EQ(job.state, "running");
+  EXPECT_EQ(store.pending_cases(job.id).size(), 9U);
+
+  std::vector<CaseOutcome> batch;
+  for (std::int64_t i = 0; i < 9; ++i)
+    batch.push_back(outcome(job.id, i, 1000.0 + static_cast<double>(i)));
+  batch[3].status = "diverged";
+  batch[3].message = "helmet penetrates road";
+  EXPECT_EQ(store.record_outcomes(batch), 9U);
+  // the same batch again (a retransmission) changes nothing
+  batch[0].hic15_main = 5.0;
+  EXPECT_EQ(store.record_outcomes(batch), 0U);
+  const JobSummary after = *store.job("thesis-table-7-1");
+  EXPECT_EQ(after.state, "done");
+  EXPECT_EQ(after.done, 8);
+  EXPECT_EQ(after.failed, 1);
+  const auto rows = store.rows(job.id);
+  ASSERT_EQ(rows.size(), 9U);
+  EXPECT_EQ(rows[0].hic15_main.value(), 1000.0);
+  EXPECT_EQ(rows[3].status, "diverged");
+  EXPECT_EQ(rows[3].message, "helmet penetrates road");
+  EXPECT_NE(rows[0].parameters_json.find("\"ptw_kph\":48"), std::string::npos)
+      << rows[0].parameters_json;
+  EXPECT_TRUE(store.pending_cases(job.id).empty());
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "crashsweep.db-wal"));
+}
+
+TEST(Store, AnOverlappingSweepReusesWhatIsStored) {
+  const testing::TempDir dir;
+  Store store(dir.path() / "crashsweep.db");
+  const JobSummary table =
+      store.create_job(study::load_job(job_path("thesis-table-7-1.toml")), "m1");
+  std::vector<CaseOutcome> batch;
+  for (std::int64_t i = 0; i < 9; ++i)
+    batch.push_back(outcome(table.id, i, 100.0 * static_cast<double>(i)));
+  store.record_outcomes(batch);
+  // the helmet study holds the nine helmet-on cases again
+  const JobSummary helmet = store.create_job(study::load_job(job_path("helmet-study.toml")), "m1");
+  EXPECT_EQ(helmet.cases, 18);
+  EXPECT_EQ(helmet.reused, 9);
+  EXPECT_EQ(helmet.done, 9);
+  EXPECT_EQ(store.pending_cases(helmet.id).size(), 9U);
+  // 30-30 helmet on is case 8 there and case 4 of Table 7-1
+  EXPECT_EQ(store.rows(helmet.id)[8].hic15_main.value(), 400.0);
+  // a new model version is a different case
+  const auto other = study::load_job(job_path("thesis-table-7-2.toml"));
+  EXPECT_EQ(store.create_job(other, "m2").reused, 0);
+}
+
+TEST(Store, ARerunIsTheSameJobAndANameIsNotTakenTwice) {
+  const testing::TempDir dir;
+  Store store(dir.path() / "crashsweep.db");
+  study::Job job = study::load_job(job_path("smoke.toml"));
+  const JobSummary first = store.create_job(job, "m1");
+  const JobSummary again = store.create_job(job, "m1");
+  EXPECT_EQ(first.id, again.id);
+  EXPECT_EQ(store.jobs().size(), 1U);
+  job.spec_text += "\n# changed\n";
+  EXPECT_THROW((void)store.create_job(job, "m1"), StoreError);
+}
+
+TEST(Store, LateResultsOfASupersededAttemptAreIgnored) {
+  const testing::TempDir dir;
+  Store store(dir.path() / "crashsweep.db");
+  const JobSummary job = store.create_job(study::load_job(job_path("smoke.toml")), "m1");
+  store.mark_running(job.id, {0, 1}, "w1", 1);
+  // w1 froze; its cases went to w2 as attempt 2
+  store.mark_running(job.id, {0, 1}, "w2", 2);
+  EXPECT_EQ(store.record_outcomes({outcome(job.id, 0, 111.0, 1)}), 0U);
+  EXPECT_EQ(store.record_outcomes({outcome(job.id, 0, 222.0, 2)}), 1U);
+  EXPECT_EQ(store.rows(job.id)[0].hic15_main.value(), 222.0);
+  EXPECT_EQ(store.rows(job.id)[1].status, "running");
+  EXPECT_EQ(store.pending_cases(job.id)[0].attempt, 2);
+}
+
+TEST(Store, AReopenedStoreResumesItsUnfinishedJobs) {
+  const testing::TempDir dir;
+  std::int64_t id = 0;
+  {
+    Store store(dir.path() / "crashsweep.db");
+    id = store.create_job(study::load_job(job_path("smoke.toml")), "m1").id;
+    store.record_outcomes({outcome(id, 0, 1.0), outcome(id, 2, 3.0)});
+  }
+  Store reopened(dir.path() / "crashsweep.db");
+  const auto unfinished = reopened.unfinished_jobs();
+  ASSERT_EQ(unfinished.size(), 1U);
+  EXPECT_EQ(unfinished[0].id, id);
+  const auto pending = reopened.pending_cases(id);
+  ASSERT_EQ(pending.size(), 2U);
+  EXPECT_EQ(pending[0].case_index, 1);
+  EXPECT_EQ(pending[1].case_index, 3);
+  reopened.cancel(id);
+  EXPECT_TRUE(reopened.unfinished_jobs().empty());
+  EXPECT_THROW(Store(dir.path() / "no" / "such" / "dir.db"), StoreError);
+}
+
+}  // namespace
+}  // namespace crashsweep::store

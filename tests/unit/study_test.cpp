@@ -1,0 +1,124 @@
+// Job files: the shipped jobs expand as the thesis's tables ask, every error names the line and
+// the key before anything runs, and a case's key is the same wherever the case comes from.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <crashsweep/datafile/toml_fields.hpp>
+#include <crashsweep/study/job_file.hpp>
+
+namespace crashsweep::study {
+namespace {
+
+std::filesystem::path job_path(const char* name) {
+  return std::filesystem::path(CRASHSWEEP_SOURCE_DIR) / "jobs" / name;
+}
+
+double number(const CaseParameters& parameters, const char* name) {
+  return std::get<double>(parameters.at(name));
+}
+
+std::string refusal(const std::string& text) {
+  try {
+    (void)parse_job(text, "job.toml");
+  } catch (const datafile::DataFileError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(JobFile, Table71IsTheNinePairsWithTheDefaultsFilledIn) {
+  const Job job = load_job(job_path("thesis-table-7-1.toml"));
+  EXPECT_EQ(job.name, "thesis-table-7-1");
+  EXPECT_EQ(job.scenario, "ptw-frontal");
+  ASSERT_EQ(job.cases.size(), 9U);
+  EXPECT_EQ(job.swept, (std::vector<std::string>{"ptw_kph", "vehicle_kph"}));
+  const double pairs[9][2] = {{48, 0},  {70, 0},  {70, 50}, {30, 50}, {30, 30},
+                              {50, 30}, {70, 30}, {30, 70}, {50, 70}};
+  for (std::size_t i = 0; i < 9; ++i) {
+    EXPECT_EQ(number(job.cases[i], "ptw_kph"), pairs[i][0]);
+    EXPECT_EQ(number(job.cases[i], "vehicle_kph"), pairs[i][1]);
+    EXPECT_EQ(std::get<std::string>(job.cases[i].at("vehicle")), "van");
+    EXPECT_TRUE(std::get<bool>(job.cases[i].at("helmet")));
+    EXPECT_EQ(number(job.cases[i], "duration_s"), 5.0);    // the scenario's default
+    EXPECT_FALSE(job.cases[i].contains("joint_damping"));  // the model's own
+  }
+}
+
+TEST(JobFile, ZippedListsAreCrossedWithTheOthersZipSlowest) {
+  const Job helmet = load_job(job_path("helmet-study.toml"));
+  ASSERT_EQ(helmet.cases.size(), 18U);
+  EXPECT_EQ(number(helmet.cases[0], "ptw_kph"), 48.0);
+  EXPECT_TRUE(std::get<bool>(helmet.cases[0].at("helmet")));
+  EXPECT_EQ(number(helmet.cases[1], "ptw_kph"), 48.0);
+  EXPECT_FALSE(std::get<bool>(helmet.cases[1].at("helmet")));
+  EXPECT_EQ(number(helmet.cases[17], "vehicle_kph"), 70.0);
+  EXPECT_EQ(load_job(job_path("pedestrian-calibration.toml")).cases.size(), 21U);
+  EXPECT_EQ(load_job(job_path("thesis-table-7-2.toml")).cases.size(), 2U);
+  const Job smoke = load_job(job_path("smoke.toml"));
+  ASSERT_EQ(smoke.cases.size(), 4U);
+  // the last crossed list turns fastest
+  EXPECT_EQ(std::get<std::string>(smoke.cases[0].at("orientation")), "frontal");
+  EXPECT_EQ(std::get<std::string>(smoke.cases[1].at("orientation")), "crown");
+  EXPECT_EQ(number(smoke.cases[2], "impact_speed_mps"), 2.716);
+}
+
+TEST(JobFile, EveryErrorNamesTheLineAndTheKey) {
+  const std::string head = "name = \"j\"\nscenario = \"ptw-frontal\"\n";
+  EXPECT_NE(refusal(head + "colour = 1\n").find("job.toml:3: colour: unknown key"),
+            std::string::npos);
+  EXPECT_NE(refusal(head + "[defaults]\nptw_kph = \"fast\"\n")
+                .find("job.toml:4: defaults.ptw_kph: expected a number"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal(head + "[defaults]\nptw_kph = nan\n").find(":4: defaults.ptw_kph: must be finite"),
+      std::string::npos);
+  EXPECT_NE(refusal(head + "[sweep]\nptw_kph = [30, 400]\n")
+                .find(":4: sweep.ptw_kph: 400 is outside [0, 150]"),
+            std::string::npos)
+      << refusal(head + "[sweep]\nptw_kph = [30, 400]\n");
+  EXPECT_NE(refusal(head + "[sweep]\nptw_kph = []\n").find(":4: sweep.ptw_kph: an empty list"),
+            std::string::npos);
+  EXPECT_NE(refusal(head + "[sweep.zip]\nptw_kph = [30, 50]\nvehicle_kph = [0]\n")
+                .find(":5: sweep.zip.vehicle_kph: has 1 values, ptw_kph has 2"),
+            std::string::npos);
+  EXPECT_NE(refusal(head + "[sweep]\nptw_kph = [30]\n[sweep.zip]\nptw_kph = [30]\n")
+                .find("sweep.zip.ptw_kph: is given twice"),
+            std::string::npos);
+  EXPECT_NE(refusal(head + "[sweep]\nwarp_factor = [1]\n")
+                .find(":4: sweep.warp_factor: not a parameter of this scenario"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal("name = \"j\"\nscenario = \"rollover\"\n").find(":2: scenario: unknown scenario"),
+      std::string::npos);
+  EXPECT_NE(refusal(head + "[defaults]\nhelmet = 3\n")
+                .find(":4: defaults.helmet: expected true or false"),
+            std::string::npos);
+  // a sweep past the size limit: 50^3 = 125 000 cases
+  std::string big = head + "[sweep]\n";
+  for (const char* name : {"ptw_kph", "vehicle_kph", "offset_m"}) {
+    big += std::string(name) + " = [";
+    for (int i = 0; i < 50; ++i) big += (i ? ", " : "") + std::to_string(i * 0.01);
+    big += "]\n";
+  }
+  EXPECT_NE(refusal(big).find("sweep: expands to more than 100000 cases"), std::string::npos);
+  EXPECT_NE(refusal("name = \"j\"\nscenario = \"ptw-frontal\"\n[defaults\n").find("job.toml:3:"),
+            std::string::npos);
+}
+
+TEST(CaseKey, TheSameCaseHasTheSameKeyWhereverItComesFrom) {
+  const Job table = load_job(job_path("thesis-table-7-1.toml"));
+  const Job helmet = load_job(job_path("helmet-study.toml"));
+  // 30-30 van, helmet on: the fifth case of Table 7-1 and the ninth of the helmet study
+  const CaseKey a = case_key(table.scenario, "model-1", table.cases[4]);
+  const CaseKey b = case_key(helmet.scenario, "model-1", helmet.cases[8]);
+  EXPECT_EQ(a.hash, b.hash);
+  EXPECT_EQ(a.text, b.text);
+  EXPECT_EQ(a.hash.size(), 16U);
+  EXPECT_NE(a.hash, case_key(helmet.scenario, "model-1", helmet.cases[9]).hash);  // helmet off
+  EXPECT_NE(a.hash, case_key(table.scenario, "model-2", table.cases[4]).hash);
+  EXPECT_NE(a.text.find("ptw_kph=30;"), std::string::npos) << a.text;
+}
+
+}  // namespace
+}  // namespace crashsweep::study
