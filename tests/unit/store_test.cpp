@@ -21,8 +21,8 @@ CaseOutcome outcome(std::int64_t job, std::int64_t index, double hic, std::int64
   result.case_index = index;
   result.attempt = attempt;
   result.worker = "w1";
-  result.hic15_main = hic;
-  result.peak_g_main = hic / 10.0;
+  result.metrics.hic15_main = hic;
+  result.metrics.peak_g_main = hic / 10.0;
   result.cpu_s = 0.5;
   return result;
 }
@@ -43,7 +43,7 @@ TEST(Store, AJobsCasesGetExactlyOneResultEach) {
   batch[3].message = "helmet penetrates road";
   EXPECT_EQ(store.record_outcomes(batch), 9U);
   // the same batch again (a retransmission) changes nothing
-  batch[0].hic15_main = 5.0;
+  batch[0].metrics.hic15_main = 5.0;
   EXPECT_EQ(store.record_outcomes(batch), 0U);
   const JobSummary after = *store.job("thesis-table-7-1");
   EXPECT_EQ(after.state, "done");
@@ -51,7 +51,7 @@ TEST(Store, AJobsCasesGetExactlyOneResultEach) {
   EXPECT_EQ(after.failed, 1);
   const auto rows = store.rows(job.id);
   ASSERT_EQ(rows.size(), 9U);
-  EXPECT_EQ(rows[0].hic15_main.value(), 1000.0);
+  EXPECT_EQ(rows[0].metrics.hic15_main.value(), 1000.0);
   EXPECT_EQ(rows[3].status, "diverged");
   EXPECT_EQ(rows[3].message, "helmet penetrates road");
   EXPECT_NE(rows[0].parameters_json.find("\"ptw_kph\":48"), std::string::npos)
@@ -76,7 +76,7 @@ TEST(Store, AnOverlappingSweepReusesWhatIsStored) {
   EXPECT_EQ(helmet.done, 9);
   EXPECT_EQ(store.pending_cases(helmet.id).size(), 9U);
   // 30-30 helmet on is case 8 there and case 4 of Table 7-1
-  EXPECT_EQ(store.rows(helmet.id)[8].hic15_main.value(), 400.0);
+  EXPECT_EQ(store.rows(helmet.id)[8].metrics.hic15_main.value(), 400.0);
   // a new model version is a different case
   const auto other = study::load_job(job_path("thesis-table-7-2.toml"));
   EXPECT_EQ(store.create_job(other, "m2").reused, 0);
@@ -103,7 +103,7 @@ TEST(Store, LateResultsOfASupersededAttemptAreIgnored) {
   store.mark_running(job.id, {0, 1}, "w2", 2);
   EXPECT_EQ(store.record_outcomes({outcome(job.id, 0, 111.0, 1)}), 0U);
   EXPECT_EQ(store.record_outcomes({outcome(job.id, 0, 222.0, 2)}), 1U);
-  EXPECT_EQ(store.rows(job.id)[0].hic15_main.value(), 222.0);
+  EXPECT_EQ(store.rows(job.id)[0].metrics.hic15_main.value(), 222.0);
   EXPECT_EQ(store.rows(job.id)[1].status, "running");
   EXPECT_EQ(store.pending_cases(job.id)[0].attempt, 2);
 }

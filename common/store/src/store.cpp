@@ -268,14 +268,14 @@ std::size_t Store::record_outcomes(const std::vector<CaseOutcome>& outcomes) {
     insert_result.bind(1, key)
         .bind(2, outcome.status)
         .bind(3, outcome.message)
-        .bind(4, outcome.hic15_main)
-        .bind(5, outcome.hic36_main)
-        .bind(6, outcome.peak_g_main)
-        .bind(7, outcome.hic15_floor)
-        .bind(8, outcome.hic36_floor)
-        .bind(9, outcome.peak_g_floor)
-        .bind(10, outcome.thac)
-        .bind(11, outcome.throw_distance_m)
+        .bind(4, outcome.metrics.hic15_main)
+        .bind(5, outcome.metrics.hic36_main)
+        .bind(6, outcome.metrics.peak_g_main)
+        .bind(7, outcome.metrics.hic15_floor)
+        .bind(8, outcome.metrics.hic36_floor)
+        .bind(9, outcome.metrics.peak_g_floor)
+        .bind(10, outcome.metrics.thac)
+        .bind(11, outcome.metrics.throw_distance_m)
         .bind(12, outcome.simulated_s)
         .bind(13, outcome.cpu_s)
         .bind(14, outcome.result_json)
@@ -378,14 +378,15 @@ std::vector<CaseRow> Store::rows(std::int64_t job_id) const {
     row.parameters_json = select.text(3);
     row.status = state == "done" ? select.text(4) : state;
     row.message = select.text(5);
-    row.hic15_main = select.real(6);
-    row.hic36_main = select.real(7);
-    row.peak_g_main = select.real(8);
-    row.hic15_floor = select.real(9);
-    row.hic36_floor = select.real(10);
-    row.peak_g_floor = select.real(11);
-    row.thac = select.real(12);
-    row.throw_distance_m = select.real(13);
+    CaseMetrics& metrics = row.metrics;
+    metrics.hic15_main = select.real(6);
+    metrics.hic36_main = select.real(7);
+    metrics.peak_g_main = select.real(8);
+    metrics.hic15_floor = select.real(9);
+    metrics.hic36_floor = select.real(10);
+    metrics.peak_g_floor = select.real(11);
+    metrics.thac = select.real(12);
+    metrics.throw_distance_m = select.real(13);
     row.cpu_s = select.real(14).value_or(0.0);
     rows.push_back(std::move(row));
   }

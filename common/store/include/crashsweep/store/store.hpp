@@ -20,15 +20,8 @@ class StoreError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// What a finished case produced, as the worker reports it: status "ok", "diverged" or
-/// "failed", the message, the criteria users sort and pivot on, and the whole result as JSON.
-struct CaseOutcome {
-  std::int64_t job_id = 0;
-  std::int64_t case_index = 0;
-  std::int64_t attempt = 1;
-  std::string worker;
-  std::string status = "ok";
-  std::string message;
+/// The criteria users sort and pivot on, as typed columns (null where a phase did not happen).
+struct CaseMetrics {
   std::optional<double> hic15_main;
   std::optional<double> hic36_main;
   std::optional<double> peak_g_main;
@@ -37,6 +30,18 @@ struct CaseOutcome {
   std::optional<double> peak_g_floor;
   std::optional<double> thac;
   std::optional<double> throw_distance_m;
+};
+
+/// What a finished case produced, as the worker reports it: status "ok", "diverged" or
+/// "failed", the message, its metrics, and the whole result as JSON.
+struct CaseOutcome {
+  std::int64_t job_id = 0;
+  std::int64_t case_index = 0;
+  std::int64_t attempt = 1;
+  std::string worker;
+  std::string status = "ok";
+  std::string message;
+  CaseMetrics metrics;
   double simulated_s = 0.0;
   double cpu_s = 0.0;
   std::string result_json = "{}";
@@ -69,14 +74,7 @@ struct CaseRow {
   std::string status;  ///< "pending", "running", or the result's status
   std::string parameters_json;
   std::string message;
-  std::optional<double> hic15_main;
-  std::optional<double> hic36_main;
-  std::optional<double> peak_g_main;
-  std::optional<double> hic15_floor;
-  std::optional<double> hic36_floor;
-  std::optional<double> peak_g_floor;
-  std::optional<double> thac;
-  std::optional<double> throw_distance_m;
+  CaseMetrics metrics;
   double cpu_s = 0.0;
 };
 
