@@ -1,12 +1,14 @@
 # crashsweep_apply_warnings(TARGET): the project's warning set, -Werror when CRASHSWEEP_WERROR
-# is on, and the sanitizers when CRASHSWEEP_SANITIZE is on.
+# is on, and the sanitizers when CRASHSWEEP_SANITIZE is on. The warnings apply to our C++ only:
+# a target may also compile the C that Cyclone's idlc generates from idl/crashsweep.idl.
+set(CRASHSWEEP_CXX_WARNINGS
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
+  -Wold-style-cast -Woverloaded-virtual -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+
 function(crashsweep_apply_warnings target)
-  target_compile_options(${target} PRIVATE
-    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
-    -Wold-style-cast -Woverloaded-virtual -Wdouble-promotion -Wformat=2
-    -Wimplicit-fallthrough)
+  target_compile_options(${target} PRIVATE "$<$<COMPILE_LANGUAGE:CXX>:${CRASHSWEEP_CXX_WARNINGS}>")
   if(CRASHSWEEP_WERROR)
-    target_compile_options(${target} PRIVATE -Werror)
+    target_compile_options(${target} PRIVATE "$<$<COMPILE_LANGUAGE:CXX>:-Werror>")
   endif()
 endfunction()
 

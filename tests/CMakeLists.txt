@@ -44,6 +44,13 @@ gtest_discover_tests(crashsweep_idl_tests TEST_PREFIX "dds."
   PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60
   ENVIRONMENT "CYCLONEDDS_URI=${CRASHSWEEP_DDS_CONFIG};CRASHSWEEP_TEST_DOMAIN=41")
 
+add_executable(crashsweep_transport_tests integration/transport_test.cpp)
+target_link_libraries(crashsweep_transport_tests PRIVATE crashsweep_transport GTest::gtest_main)
+crashsweep_apply_warnings(crashsweep_transport_tests)
+gtest_discover_tests(crashsweep_transport_tests TEST_PREFIX "dds."
+  PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60
+  ENVIRONMENT "CYCLONEDDS_URI=${CRASHSWEEP_DDS_CONFIG};CRASHSWEEP_TEST_DOMAIN=42")
+
 if(CRASHSWEEP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

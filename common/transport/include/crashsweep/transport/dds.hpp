@@ -1,0 +1,145 @@
+#pragma once
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <dds/dds.h>
+
+namespace crashsweep::transport {
+
+/// A Cyclone DDS call failed: what() names the call and Cyclone's reason.
+class TransportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Throws TransportError naming `what` if `code` is a DDS error (negative); returns it otherwise.
+dds_return_t check(dds_return_t code, const char* what);
+
+/// The topics of DESIGN 3.3.
+enum class Channel {
+  kJobSubmit,
+  kJobStatus,
+  kWorkerStatus,
+  kCaseAssignment,
+  kCaseResult,
+  kJobControl
+};
+
+/// A channel's topic name ("crashsweep_JobStatus", ...) and its generated type.
+const char* topic_name(Channel channel);
+const dds_topic_descriptor_t* descriptor(Channel channel);
+
+/// The QoS of DESIGN 3.3 for a channel, in one place: reliable everywhere; JobStatus and
+/// WorkerStatus transient-local keep-last 1 (late joiners see the latest), the work topics
+/// keep-all; WorkerStatus with automatic liveliness of a 2 s lease.
+class Qos {
+ public:
+  explicit Qos(Channel channel);
+  ~Qos();
+  Qos(const Qos&) = delete;
+  Qos& operator=(const Qos&) = delete;
+  [[nodiscard]] const dds_qos_t* get() const { return qos_; }
+
+ private:
+  dds_qos_t* qos_;
+};
+
+/// The lease of a worker's liveliness (DESIGN 3.3: about 2 s).
+inline constexpr dds_duration_t kWorkerLease = DDS_SECS(2);
+
+/// A DDS entity, deleted with its children when this goes.
+class Entity {
+ public:
+  Entity() = default;
+  explicit Entity(dds_entity_t handle, const char* what) : handle_(check(handle, what)) {}
+  ~Entity();
+  Entity(Entity&& other) noexcept : handle_(other.handle_) { other.handle_ = 0; }
+  Entity& operator=(Entity&& other) noexcept;
+  Entity(const Entity&) = delete;
+  Entity& operator=(const Entity&) = delete;
+  [[nodiscard]] dds_entity_t handle() const { return handle_; }
+
+ private:
+  dds_entity_t handle_ = 0;
+};
+
+/// A participant on a domain (the domain id of each test or deployment).
+class Participant {
+ public:
+  explicit Participant(dds_domainid_t domain);
+  [[nodiscard]] dds_entity_t handle() const { return entity_.handle(); }
+
+ private:
+  Entity entity_;
+};
+
+/// A channel's topic, writer and reader on one participant, with the channel's QoS.
+class Topic {
+ public:
+  Topic(const Participant& participant, Channel channel);
+  [[nodiscard]] dds_entity_t handle() const { return entity_.handle(); }
+  [[nodiscard]] Channel channel() const { return channel_; }
+
+ private:
+  Entity entity_;
+  Channel channel_;
+};
+
+class Writer {
+ public:
+  Writer(const Participant& participant, const Topic& topic);
+  /// Writes one sample of the topic's generated type. Throws TransportError.
+  void write(const void* sample) const;
+  [[nodiscard]] dds_entity_t handle() const { return entity_.handle(); }
+
+ private:
+  Entity entity_;
+};
+
+class Reader {
+ public:
+  Reader(const Participant& participant, const Topic& topic);
+
+  /// Takes what has arrived (at most `most` samples), calls `each(sample)` for every valid one
+  /// (a pointer to the generated type, valid during the call) and returns the loan. Returns
+  /// how many it took.
+  template <typename Each>
+  std::size_t take(Each&& each, std::size_t most = 64) const {
+    std::vector<void*> samples(most, nullptr);
+    std::vector<dds_sample_info_t> infos(most);
+    const dds_return_t taken = check(
+        dds_take(entity_.handle(), samples.data(), infos.data(), most, static_cast<uint32_t>(most)),
+        "dds_take");
+    for (dds_return_t i = 0; i < taken; ++i) {
+      if (infos[static_cast<std::size_t>(i)].valid_data) each(samples[static_cast<std::size_t>(i)]);
+    }
+    if (taken > 0)
+      check(dds_return_loan(entity_.handle(), samples.data(), taken), "dds_return_loan");
+    return static_cast<std::size_t>(taken);
+  }
+
+  [[nodiscard]] dds_entity_t handle() const { return entity_.handle(); }
+
+ private:
+  Entity entity_;
+};
+
+/// A waitset: a thread blocks on it until a reader has data (or a timeout), never polling.
+class WaitSet {
+ public:
+  explicit WaitSet(const Participant& participant);
+  /// Wakes the waitset when `reader` has unread data; `token` comes back from wait().
+  void attach(const Reader& reader, dds_attach_t token);
+  /// Blocks until something attached is ready or `timeout` passes; returns the tokens of what
+  /// is ready (empty on a timeout).
+  std::vector<dds_attach_t> wait(dds_duration_t timeout) const;
+
+ private:
+  Entity entity_;
+  std::vector<Entity> conditions_;
+};
+
+}  // namespace crashsweep::transport

@@ -1,0 +1,129 @@
+#include <fmt/format.h>
+
+#include <crashsweep/transport/dds.hpp>
+
+#include "crashsweep.h"
+
+namespace crashsweep::transport {
+
+dds_return_t check(dds_return_t code, const char* what) {
+  if (code < 0) throw TransportError(fmt::format("{}: {}", what, dds_strretcode(code)));
+  return code;
+}
+
+const char* topic_name(Channel channel) {
+  switch (channel) {
+    case Channel::kJobSubmit:
+      return "crashsweep_JobSubmit";
+    case Channel::kJobStatus:
+      return "crashsweep_JobStatus";
+    case Channel::kWorkerStatus:
+      return "crashsweep_WorkerStatus";
+    case Channel::kCaseAssignment:
+      return "crashsweep_CaseAssignment";
+    case Channel::kCaseResult:
+      return "crashsweep_CaseResult";
+    case Channel::kJobControl:
+      return "crashsweep_JobControl";
+  }
+  return "";
+}
+
+const dds_topic_descriptor_t* descriptor(Channel channel) {
+  switch (channel) {
+    case Channel::kJobSubmit:
+      return &crashsweep_JobSubmit_desc;
+    case Channel::kJobStatus:
+      return &crashsweep_JobStatus_desc;
+    case Channel::kWorkerStatus:
+      return &crashsweep_WorkerStatus_desc;
+    case Channel::kCaseAssignment:
+      return &crashsweep_CaseAssignment_desc;
+    case Channel::kCaseResult:
+      return &crashsweep_CaseResult_desc;
+    case Channel::kJobControl:
+      return &crashsweep_JobControl_desc;
+  }
+  return nullptr;
+}
+
+Qos::Qos(Channel channel) : qos_(dds_create_qos()) {
+  if (qos_ == nullptr) throw TransportError("dds_create_qos: out of memory");
+  dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+  switch (channel) {
+    case Channel::kJobStatus:
+    case Channel::kWorkerStatus:
+      // late joiners (a status command, a restarted coordinator) see the latest sample per key
+      dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 1);
+      break;
+    case Channel::kJobSubmit:
+    case Channel::kCaseAssignment:
+    case Channel::kCaseResult:
+    case Channel::kJobControl:
+      // work must not be dropped: everything is kept until taken
+      dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, 0);
+      break;
+  }
+  if (channel == Channel::kWorkerStatus)
+    dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, kWorkerLease);
+}
+
+Qos::~Qos() { dds_delete_qos(qos_); }
+
+Entity::~Entity() {
+  if (handle_ > 0) dds_delete(handle_);
+}
+
+Entity& Entity::operator=(Entity&& other) noexcept {
+  if (this != &other) {
+    if (handle_ > 0) dds_delete(handle_);
+    handle_ = other.handle_;
+    other.handle_ = 0;
+  }
+  return *this;
+}
+
+Participant::Participant(dds_domainid_t domain)
+    : entity_(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant") {}
+
+Topic::Topic(const Participant& participant, Channel channel)
+    : entity_(dds_create_topic(participant.handle(), descriptor(channel), topic_name(channel),
+                               Qos(channel).get(), nullptr),
+              "dds_create_topic"),
+      channel_(channel) {}
+
+Writer::Writer(const Participant& participant, const Topic& topic)
+    : entity_(dds_create_writer(participant.handle(), topic.handle(), Qos(topic.channel()).get(),
+                                nullptr),
+              "dds_create_writer") {}
+
+void Writer::write(const void* sample) const {
+  check(dds_write(entity_.handle(), sample), "dds_write");
+}
+
+Reader::Reader(const Participant& participant, const Topic& topic)
+    : entity_(dds_create_reader(participant.handle(), topic.handle(), Qos(topic.channel()).get(),
+                                nullptr),
+              "dds_create_reader") {}
+
+WaitSet::WaitSet(const Participant& participant)
+    : entity_(dds_create_waitset(participant.handle()), "dds_create_waitset") {}
+
+void WaitSet::attach(const Reader& reader, dds_attach_t token) {
+  Entity condition(dds_create_readcondition(reader.handle(), DDS_ANY_STATE),
+                   "dds_create_readcondition");
+  check(dds_waitset_attach(entity_.handle(), condition.handle(), token), "dds_waitset_attach");
+  conditions_.push_back(std::move(condition));
+}
+
+std::vector<dds_attach_t> WaitSet::wait(dds_duration_t timeout) const {
+  std::vector<dds_attach_t> ready(conditions_.size() + 1);
+  const dds_return_t count = check(
+      dds_waitset_wait(entity_.handle(), ready.data(), ready.size(), timeout), "dds_waitset_wait");
+  ready.resize(static_cast<std::size_t>(count));
+  return ready;
+}
+
+}  // namespace crashsweep::transport
