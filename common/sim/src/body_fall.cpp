@@ -9,34 +9,18 @@
 #include <crashsweep/sim/com_sensor.hpp>
 #include <crashsweep/sim/ode_world.hpp>
 
+#include "range_check.hpp"
+
 namespace crashsweep::sim {
 namespace {
+
+using detail::require_range;
 
 constexpr double kDegree_rad = std::numbers::pi / 180.0;
 // the energy may not grow past its start by more than this (J, plus 1 % of the start)
 constexpr double kEnergyGrowthAllowance_j = 5.0;
 // how often the energy and the state are checked, in steps
 constexpr std::size_t kCheckInterval = 100;
-
-void require_range(double value, double low, double high, const char* what, const char* unit) {
-  if (!(value >= low && value <= high)) {
-    throw std::invalid_argument(
-        fmt::format("{} {} {} is outside [{}, {}] {}", what, value, unit, low, high, unit));
-  }
-}
-
-// the first body whose state is not finite, or empty
-std::string non_finite_body(const HumanBody& body) {
-  for (std::size_t s = 0; s < body.segment_count(); ++s) {
-    const dBodyID one = body.body(s);
-    if (!vector_of(dBodyGetPosition(one)).allFinite() ||
-        !vector_of(dBodyGetLinearVel(one)).allFinite() ||
-        !vector_of(dBodyGetAngularVel(one)).allFinite()) {
-      return body.model().segments()[s].name;
-    }
-  }
-  return {};
-}
 
 }  // namespace
 
@@ -89,12 +73,8 @@ BodyFallResult run_body_fall(const BodyFallCase& fall, const BodyModel& model,
       const dBodyID one = body.body(s);
       const Eigen::Vector3d position = pivot + R_roll * (vector_of(dBodyGetPosition(one)) - pivot);
       const Eigen::Matrix3d R_WB = R_roll * rotation_of(one);
-      dMatrix3 rotation{};
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) rotation[4 * i + j] = R_WB(i, j);
-      }
       dBodySetPosition(one, position.x(), position.y(), position.z());
-      dBodySetRotation(one, rotation);
+      set_rotation(one, R_WB);
     }
   }
   body.translate(Eigen::Vector3d(0.0, 0.0, fall.drop_height_m - body.lowest_point_z_m()));
@@ -128,7 +108,7 @@ BodyFallResult run_body_fall(const BodyFallCase& fall, const BodyModel& model,
     result.steps = n + 1;
 
     if ((n + 1) % kCheckInterval == 0 || n + 1 == steps) {
-      if (const std::string bad = non_finite_body(body); !bad.empty()) {
+      if (const std::string bad = body.non_finite_segment(); !bad.empty()) {
         result.status = "diverged";
         result.message =
             fmt::format("{} state is not finite at t = {:.4f} s", bad, time_s + fall.step_s);

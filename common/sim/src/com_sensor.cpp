@@ -10,6 +10,25 @@ Eigen::Matrix3d rotation_of(dBodyID body) {
   return R_WB;
 }
 
+void to_ode_matrix(const Eigen::Matrix3d& R, dMatrix3 out) {
+  for (int i = 0; i < 3; ++i) {
+    out[4 * i + 3] = 0.0;
+    for (int j = 0; j < 3; ++j) out[4 * i + j] = R(i, j);
+  }
+}
+
+void set_rotation(dBodyID body, const Eigen::Matrix3d& R_WB) {
+  dMatrix3 rotation{};
+  to_ode_matrix(R_WB, rotation);
+  dBodySetRotation(body, rotation);
+}
+
+bool state_finite(dBodyID body) {
+  return vector_of(dBodyGetPosition(body)).allFinite() &&
+         vector_of(dBodyGetLinearVel(body)).allFinite() &&
+         vector_of(dBodyGetAngularVel(body)).allFinite();
+}
+
 void ComSensor::before() {
   velocity_before_ = vector_of(dBodyGetLinearVel(body_));
   spin_before_ = vector_of(dBodyGetAngularVel(body_));

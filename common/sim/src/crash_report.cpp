@@ -21,12 +21,6 @@ constexpr double kMainImpactWindow_s = 0.150;
 // a phase shorter than this has no criteria (the 3 ms clip needs at least its own length)
 constexpr double kShortestPhase_s = 0.003;
 
-bool is_rider(const std::string& name) {
-  return name != "road" && !name.starts_with("vehicle:") && !name.starts_with("ptw:");
-}
-
-bool is_vehicle(const std::string& name) { return name.starts_with("vehicle:"); }
-
 // the samples of `channel` from `start_s` to `end_s`, keeping their times
 cr::Channel window(const cr::Channel& channel, double start_s, double end_s) {
   const double interval = 1.0 / channel.sample_rate_hz;
@@ -56,6 +50,12 @@ double largest(const std::vector<double>& values, double sign) {
 
 }  // namespace
 
+bool is_vehicle_shape(const std::string& name) { return name.starts_with(kVehiclePrefix); }
+
+bool is_rider_shape(const std::string& name) {
+  return name != "road" && !is_vehicle_shape(name) && !name.starts_with(kPtwPrefix);
+}
+
 void report_crash(CrashResult& result) {
   const cr::ChannelSet& sensors = result.sensors;
   const cr::Channel& first = sensors.channels.front();
@@ -67,7 +67,8 @@ void report_crash(CrashResult& result) {
                              sensors.channel("head_az"), cr::ChannelFrequencyClass::kCfc1000);
   std::optional<double> main_start_s;
   for (const ContactEvent& event : result.contacts) {
-    if ((is_rider(event.a) && is_vehicle(event.b)) || (is_rider(event.b) && is_vehicle(event.a))) {
+    if ((is_rider_shape(event.a) && is_vehicle_shape(event.b)) ||
+        (is_rider_shape(event.b) && is_vehicle_shape(event.a))) {
       main_start_s = event.start_s;
       break;
     }
@@ -79,7 +80,7 @@ void report_crash(CrashResult& result) {
       if (event.start_s < *main_start_s) continue;
       const std::string& other = event.a == "road" ? event.b : event.a;
       if (event.a != "road" && event.b != "road") continue;
-      if (!is_rider(other)) continue;
+      if (!is_rider_shape(other)) continue;
       if (result.first_road_contact.empty()) result.first_road_contact = other;
       if (other == "head" || other == "helmet") {
         result.floor_contact_s = event.start_s;

@@ -2,9 +2,18 @@
 
 // The criteria of a finished crash run. Private to crashsweep_sim.
 
+#include <string>
+
 #include <crashsweep/sim/crash_case.hpp>
 
 namespace crashsweep::sim {
+
+/// The contact log names shapes "road", "vehicle:PART", "ptw:PART" or by the body's segment.
+inline constexpr const char* kVehiclePrefix = "vehicle:";
+inline constexpr const char* kPtwPrefix = "ptw:";
+bool is_vehicle_shape(const std::string& name);
+/// A segment of the body (or its helmet): neither road, vehicle nor motorcycle.
+bool is_rider_shape(const std::string& name);
 
 /// Fills the phases and criteria of `result` from its sensors and contact log: the main impact
 /// (first rider-vehicle contact + 150 ms), the floor impact (first head or helmet contact with

@@ -15,9 +15,12 @@
 #include <crashsweep/sim/vehicle_model.hpp>
 
 #include "crash_report.hpp"
+#include "range_check.hpp"
 
 namespace crashsweep::sim {
 namespace {
+
+using detail::require_range;
 
 constexpr double kKph_mps = 1.0 / 3.6;
 // the rider settles on the seat for this long before the vehicle arrives
@@ -48,20 +51,9 @@ constexpr double kBrakeSpinRegularisation_radps = 0.5;
 constexpr double kFineAfterFirstContact_s = 0.150;
 constexpr double kApproachSpeed_mps = 1.0;
 
-void require_range(double value, double low, double high, const char* what, const char* unit) {
-  if (!(value >= low && value <= high)) {
-    throw std::invalid_argument(
-        fmt::format("{} {} {} is outside [{}, {}] {}", what, value, unit, low, high, unit));
-  }
-}
-
 void set_pose(dBodyID body, const Eigen::Vector3d& position, const Eigen::Matrix3d& R_WB) {
   dBodySetPosition(body, position.x(), position.y(), position.z());
-  dMatrix3 rotation{};
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) rotation[4 * i + j] = R_WB(i, j);
-  }
-  dBodySetRotation(body, rotation);
+  set_rotation(body, R_WB);
 }
 
 dBodyID create_rigid_body(dWorldID world, double mass_kg, const Eigen::Vector3d& inertia_kgm2) {
@@ -118,7 +110,6 @@ class CrashScene {
   [[nodiscard]] double dynamic_energy_j() const;
   [[nodiscard]] bool body_at_rest() const;
   [[nodiscard]] std::string non_finite_body() const;
-  [[nodiscard]] bool is_vehicle_shape(const std::string& name) const;
 
   CrashCase crash_;
   BodyModel body_model_;
@@ -229,8 +220,9 @@ void CrashScene::build_motorcycle() {
   const auto add_parts = [&](dBodyID body, const PtwBody& data, std::vector<std::size_t>& into) {
     for (const RigidPart& part : data.parts) {
       const dGeomID geom = create_part_geom(ode_.space(), body, part, data.com_m);
-      into.push_back(penalty_->add_shape(
-          {geom, body, part.contact_class, "ptw:" + part.name, part.half_thickness_m()}));
+      into.push_back(
+          penalty_->add_shape({geom, body, part.contact_class, std::string(kPtwPrefix) + part.name,
+                               part.half_thickness_m()}));
     }
   };
   add_parts(ptw.frame, model.frame, ptw.frame_shapes);
@@ -280,8 +272,9 @@ void CrashScene::seat_rider() {
     peg.centre_m = Eigen::Vector3d(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
                                    bounds[4] - 0.5 * peg.size_m.z() - 0.001);
     const dGeomID geom = create_part_geom(ode_.space(), ptw.frame, peg, model.frame.com_m);
-    const std::size_t index = penalty_->add_shape(
-        {geom, ptw.frame, peg.contact_class, "ptw:" + peg.name, peg.half_thickness_m()});
+    const std::size_t index =
+        penalty_->add_shape({geom, ptw.frame, peg.contact_class, std::string(kPtwPrefix) + peg.name,
+                             peg.half_thickness_m()});
     ptw.frame_shapes.push_back(index);
     ptw.peg_shapes.push_back(index);
   }
@@ -340,8 +333,9 @@ void CrashScene::build_vehicle() {
   dBodySetLinearVel(vehicle_, vehicle_direction_ * vehicle_speed_mps_, 0.0, 0.0);
   for (const RigidPart& part : model.parts) {
     const dGeomID geom = create_part_geom(ode_.space(), vehicle_, part, Eigen::Vector3d::Zero());
-    vehicle_shapes_.push_back(penalty_->add_shape(
-        {geom, vehicle_, part.contact_class, "vehicle:" + part.name, part.half_thickness_m()}));
+    vehicle_shapes_.push_back(
+        penalty_->add_shape({geom, vehicle_, part.contact_class,
+                             std::string(kVehiclePrefix) + part.name, part.half_thickness_m()}));
   }
 }
 
@@ -453,25 +447,13 @@ double CrashScene::dynamic_energy_j() const {
 bool CrashScene::body_at_rest() const { return body_->kinetic_energy_j() < kRestEnergy_j; }
 
 std::string CrashScene::non_finite_body() const {
-  for (std::size_t s = 0; s < body_->segment_count(); ++s) {
-    const dBodyID one = body_->body(s);
-    if (!vector_of(dBodyGetPosition(one)).allFinite() ||
-        !vector_of(dBodyGetLinearVel(one)).allFinite() ||
-        !vector_of(dBodyGetAngularVel(one)).allFinite())
-      return body_model_.segments()[s].name;
-  }
+  if (std::string segment = body_->non_finite_segment(); !segment.empty()) return segment;
   if (ptw_) {
     for (dBodyID body : {ptw_->frame, ptw_->fork, ptw_->rear_wheel, ptw_->front_wheel}) {
-      if (!vector_of(dBodyGetPosition(body)).allFinite() ||
-          !vector_of(dBodyGetLinearVel(body)).allFinite())
-        return "motorcycle";
+      if (!state_finite(body)) return "motorcycle";
     }
   }
   return {};
-}
-
-bool CrashScene::is_vehicle_shape(const std::string& name) const {
-  return name.starts_with("vehicle:");
 }
 
 CrashResult CrashScene::run() {

@@ -17,14 +17,6 @@ namespace {
 // and at 150° a swing's direction already turns twice as fast as the limb)
 constexpr double kSwingCone_rad = 150.0 * std::numbers::pi / 180.0;
 
-void set_rotation(dBodyID body, const Eigen::Matrix3d& R_WB) {
-  dMatrix3 rotation{};
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) rotation[4 * i + j] = R_WB(i, j);
-  }
-  dBodySetRotation(body, rotation);
-}
-
 // the relative rotation a joint's posture angles stand for
 Eigen::Matrix3d posture_rotation(const Joint& joint, const Eigen::Vector3d& angles_rad) {
   if (joint.type == Joint::Type::kHinge)
@@ -60,9 +52,7 @@ dGeomID create_shape(dSpaceID space, dBodyID body, const Segment& segment) {
   dGeomSetOffsetPosition(geom, centre_B.x(), centre_B.y(), centre_B.z());
   if (shape.kind == SegmentShape::Kind::kCapsule) {
     dMatrix3 rotation{};
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) rotation[4 * i + j] = R_BG(i, j);
-    }
+    to_ode_matrix(R_BG, rotation);
     dGeomSetOffsetRotation(geom, rotation);
   }
   return geom;
@@ -118,7 +108,6 @@ HumanBody::HumanBody(OdeWorld& world, const BodyModel& model, const HumanBodyOpt
     bodies_.push_back(body);
 
     const dGeomID geom = create_shape(world.space(), body, segment);
-    geoms_.push_back(geom);
     shapes_.push_back(ContactShape{geom, body, segment.contact_class, segment.name,
                                    segment.shape.half_thickness_m()});
   }
@@ -126,7 +115,6 @@ HumanBody::HumanBody(OdeWorld& world, const BodyModel& model, const HumanBodyOpt
     const std::size_t head = model_.segment_index("head");
     dGeomID shell = dCreateSphere(world.space(), options.helmet_model.radius_m);
     dGeomSetBody(shell, bodies_[head]);
-    geoms_.push_back(shell);
     // the head inside the shell touches nothing directly: the shell takes its place
     shapes_[head] =
         ContactShape{shell, bodies_[head], "helmet", "helmet", options.helmet_model.radius_m};
@@ -294,6 +282,13 @@ void HumanBody::translate(const Eigen::Vector3d& offset_m) {
     const Eigen::Vector3d position = vector_of(dBodyGetPosition(body)) + offset_m;
     dBodySetPosition(body, position.x(), position.y(), position.z());
   }
+}
+
+std::string HumanBody::non_finite_segment() const {
+  for (std::size_t s = 0; s < bodies_.size(); ++s) {
+    if (!state_finite(bodies_[s])) return model_.segments()[s].name;
+  }
+  return {};
 }
 
 double HumanBody::shape_extreme_z_m(bool lowest) const {

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <crashsweep/sim/com_sensor.hpp>
 #include <crashsweep/sim/rigid_part.hpp>
 
 namespace crashsweep::sim {
@@ -45,9 +46,7 @@ dGeomID create_part_geom(dSpaceID space, dBodyID body, const RigidPart& part,
   dGeomSetOffsetPosition(geom, offset.x(), offset.y(), offset.z());
   if (part.kind == RigidPart::Kind::kSlab) {
     dMatrix3 rotation{};
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) rotation[4 * i + j] = part.R_BP(i, j);
-    }
+    to_ode_matrix(part.R_BP, rotation);
     dGeomSetOffsetRotation(geom, rotation);
   }
   return geom;

@@ -11,16 +11,11 @@
 #include <crashsweep/planar/ride_simulation.hpp>
 
 #include "exit_code.hpp"
+#include "process_clock.hpp"
 #include "svg_plot.hpp"
 
 namespace crashsweep::cli {
 namespace {
-
-double process_cpu_s() {
-  timespec now{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
 
 // the bodies whose motion the thesis plots (Figures A2-A7)
 constexpr const char* kShown[] = {"frame", "trunk", "head"};

@@ -22,17 +22,12 @@
 #include "crash_json.hpp"
 #include "criteria_json.hpp"
 #include "exit_code.hpp"
+#include "process_clock.hpp"
 
 namespace crashsweep::cli {
 namespace {
 
 namespace cr = crashsweep::criteria;
-
-double process_cpu_s() {
-  timespec now{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
 
 sim::HeadDropCase drop_case(const SimulateOptions& options) {
   sim::HeadDropCase drop;

@@ -36,4 +36,13 @@ Eigen::Matrix3d rotation_of(dBodyID body);
 /// An ODE vector as an Eigen one.
 inline Eigen::Vector3d vector_of(const dReal* v) { return {v[0], v[1], v[2]}; }
 
+/// A rotation as ODE stores it (row-major, 4 to a row).
+void to_ode_matrix(const Eigen::Matrix3d& R, dMatrix3 out);
+
+/// Sets a body's rotation R_WB.
+void set_rotation(dBodyID body, const Eigen::Matrix3d& R_WB);
+
+/// Whether a body's position and velocities are all finite.
+bool state_finite(dBodyID body);
+
 }  // namespace crashsweep::sim

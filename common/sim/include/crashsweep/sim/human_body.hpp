@@ -97,6 +97,8 @@ class HumanBody {
   void set_velocity(const Eigen::Vector3d& velocity_mps);
   /// Moves the whole body by `offset_m` (world).
   void translate(const Eigen::Vector3d& offset_m);
+  /// The first segment whose position or velocities are not finite, or "" if all are.
+  [[nodiscard]] std::string non_finite_segment() const;
   /// The lowest point of any collision shape, m (world z).
   [[nodiscard]] double lowest_point_z_m() const;
   /// The highest point of any collision shape, m (world z).
@@ -128,7 +130,6 @@ class HumanBody {
 
   BodyModel model_;
   std::vector<dBodyID> bodies_;
-  std::vector<dGeomID> geoms_;
   std::vector<ContactShape> shapes_;
   std::vector<BuiltJoint> joints_;
   std::size_t helmet_shape_ = static_cast<std::size_t>(-1);
