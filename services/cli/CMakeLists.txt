@@ -5,8 +5,25 @@ target_include_directories(crashsweep_cli_commands PUBLIC src)
 target_link_libraries(crashsweep_cli_commands
   PUBLIC crashsweep_channels crashsweep_criteria crashsweep_sim crashsweep_planar nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)
+
+# the commands that talk to the services (DDS) or read the store; `run` starts the services, so
+# it knows where the build puts them and carries the loopback configuration built in
+file(READ ${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml CRASHSWEEP_LOOPBACK_XML)
+configure_file(src/loopback_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/loopback_config.hpp @ONLY)
+add_library(crashsweep_service_commands STATIC src/service_commands.cpp src/service_client.cpp
+  src/local_pool.cpp src/query_command.cpp)
+target_include_directories(crashsweep_service_commands PUBLIC src PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(crashsweep_service_commands PRIVATE
+  CRASHSWEEP_COORDINATOR_BINARY="$<TARGET_FILE:crashsweep-coordinator>"
+  CRASHSWEEP_WORKER_BINARY="$<TARGET_FILE:crashsweep-worker>")
+target_link_libraries(crashsweep_service_commands
+  PUBLIC crashsweep_service crashsweep_store crashsweep_study
+  PRIVATE crashsweep_idl crashsweep_datafile fmt::fmt nlohmann_json::nlohmann_json)
+crashsweep_apply_warnings(crashsweep_service_commands)
 crashsweep_apply_warnings(crashsweep_cli_commands)
 
 add_executable(crashsweep src/main.cpp)
-target_link_libraries(crashsweep PRIVATE crashsweep_cli_commands CLI11::CLI11)
+target_link_libraries(crashsweep PRIVATE crashsweep_cli_commands crashsweep_service_commands CLI11::CLI11)
+# `crashsweep run` starts these
+add_dependencies(crashsweep crashsweep-coordinator crashsweep-worker)
 crashsweep_apply_warnings(crashsweep)

@@ -98,9 +98,9 @@ TEST(Store, LateResultsOfASupersededAttemptAreIgnored) {
   const testing::TempDir dir;
   Store store(dir.path() / "crashsweep.db");
   const JobSummary job = store.create_job(study::load_job(job_path("smoke.toml")), "m1");
-  store.mark_running(job.id, {0, 1}, "w1", 1);
+  store.mark_running({{job.id, 0, "w1", 1}, {job.id, 1, "w1", 1}});
   // w1 froze; its cases went to w2 as attempt 2
-  store.mark_running(job.id, {0, 1}, "w2", 2);
+  store.mark_running({{job.id, 0, "w2", 2}, {job.id, 1, "w2", 2}});
   EXPECT_EQ(store.record_outcomes({outcome(job.id, 0, 111.0, 1)}), 0U);
   EXPECT_EQ(store.record_outcomes({outcome(job.id, 0, 222.0, 2)}), 1U);
   EXPECT_EQ(store.rows(job.id)[0].metrics.hic15_main.value(), 222.0);

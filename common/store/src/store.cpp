@@ -146,6 +146,25 @@ nlohmann::ordered_json parameters_json(const study::CaseParameters& parameters) 
 
 }  // namespace
 
+study::CaseParameters parse_parameters(const std::string& parameters_json) {
+  study::CaseParameters parameters;
+  const auto json = nlohmann::json::parse(parameters_json, nullptr, false);
+  if (!json.is_object()) throw StoreError("store: case parameters are not a JSON object");
+  for (const auto& [name, value] : json.items()) {
+    if (value.is_boolean()) {
+      parameters.emplace(name, value.get<bool>());
+    } else if (value.is_number()) {
+      parameters.emplace(name, value.get<double>());
+    } else if (value.is_string()) {
+      parameters.emplace(name, value.get<std::string>());
+    } else {
+      throw StoreError(
+          fmt::format("store: case parameter {} is neither number, flag nor name", name));
+    }
+  }
+  return parameters;
+}
+
 Store::Store(const std::filesystem::path& path) : path_(path) {
   if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) {
     const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
@@ -225,14 +244,17 @@ JobSummary Store::create_job(const study::Job& job, const std::string& model_ver
   return summary(job_id);
 }
 
-void Store::mark_running(std::int64_t job_id, const std::vector<std::int64_t>& case_indices,
-                         const std::string& worker, std::int64_t attempt) {
+void Store::mark_running(const std::vector<Handout>& handouts) {
   Transaction transaction(db_);
   Statement update(db_,
                    "UPDATE cases SET state = 'running', worker = ?, attempt = ? WHERE job_id = ? "
                    "AND case_index = ? AND state != 'done' AND attempt < ?");
-  for (const std::int64_t index : case_indices) {
-    update.bind(1, worker).bind(2, attempt).bind(3, job_id).bind(4, index).bind(5, attempt);
+  for (const Handout& handout : handouts) {
+    update.bind(1, handout.worker)
+        .bind(2, handout.attempt)
+        .bind(3, handout.job_id)
+        .bind(4, handout.case_index)
+        .bind(5, handout.attempt);
     update.step();
     update.reset();
   }
@@ -315,7 +337,7 @@ std::vector<PendingCase> Store::pending_cases(std::int64_t job_id) const {
 
 JobSummary Store::summary(std::int64_t job_id) const {
   Statement select(db_,
-                   "SELECT j.id, j.name, j.scenario, j.state, j.reused, "
+                   "SELECT j.id, j.name, j.scenario, j.state, j.reused, j.swept_json, "
                    "(SELECT COUNT(*) FROM cases WHERE job_id = j.id), "
                    "(SELECT COUNT(*) FROM cases c JOIN results r ON r.key = c.key WHERE c.job_id "
                    "= j.id AND c.state = 'done' AND r.status = 'ok'), "
@@ -330,9 +352,10 @@ JobSummary Store::summary(std::int64_t job_id) const {
   job.scenario = select.text(2);
   job.state = select.text(3);
   job.reused = select.integer(4);
-  job.cases = select.integer(5);
-  job.done = select.integer(6);
-  job.failed = select.integer(7);
+  job.swept = nlohmann::json::parse(select.text(5)).get<std::vector<std::string>>();
+  job.cases = select.integer(6);
+  job.done = select.integer(7);
+  job.failed = select.integer(8);
   return job;
 }
 
@@ -365,7 +388,8 @@ std::vector<CaseRow> Store::rows(std::int64_t job_id) const {
   Statement select(db_,
                    "SELECT j.name, c.case_index, c.state, c.parameters_json, r.status, r.message, "
                    "r.hic15_main, r.hic36_main, r.peak_g_main, r.hic15_floor, r.hic36_floor, "
-                   "r.peak_g_floor, r.thac, r.throw_distance_m, r.cpu_s FROM cases c JOIN jobs j "
+                   "r.peak_g_floor, r.thac, r.throw_distance_m, r.cpu_s, c.worker, c.attempt FROM "
+                   "cases c JOIN jobs j "
                    "ON j.id = c.job_id LEFT JOIN results r ON r.key = c.key WHERE c.job_id = ? "
                    "ORDER BY c.case_index");
   select.bind(1, job_id);
@@ -388,6 +412,8 @@ std::vector<CaseRow> Store::rows(std::int64_t job_id) const {
     metrics.thac = select.real(12);
     metrics.throw_distance_m = select.real(13);
     row.cpu_s = select.real(14).value_or(0.0);
+    row.worker = select.text(15);
+    row.attempt = select.integer(16);
     rows.push_back(std::move(row));
   }
   return rows;

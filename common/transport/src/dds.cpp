@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <iterator>
+
 #include <fmt/format.h>
 
 #include <crashsweep/transport/dds.hpp>
@@ -103,10 +106,48 @@ void Writer::write(const void* sample) const {
   check(dds_write(entity_.handle(), sample), "dds_write");
 }
 
+std::vector<ParticipantGuid> Writer::reader_participants() const {
+  std::vector<dds_instance_handle_t> handles(matched_readers() + 8);
+  const dds_return_t count =
+      check(dds_get_matched_subscriptions(entity_.handle(), handles.data(), handles.size()),
+            "dds_get_matched_subscriptions");
+  std::vector<ParticipantGuid> participants;
+  for (dds_return_t i = 0; i < count && static_cast<std::size_t>(i) < handles.size(); ++i) {
+    dds_builtintopic_endpoint_t* endpoint =
+        dds_get_matched_subscription_data(entity_.handle(), handles[static_cast<std::size_t>(i)]);
+    // a reader that left between the two calls is simply not there any more
+    if (endpoint == nullptr) continue;
+    ParticipantGuid guid{};
+    std::copy(std::begin(endpoint->participant_key.v), std::end(endpoint->participant_key.v),
+              guid.begin());
+    dds_builtintopic_free_endpoint(endpoint);
+    participants.push_back(guid);
+  }
+  return participants;
+}
+
+std::size_t Writer::matched_readers() const {
+  dds_publication_matched_status_t status{};
+  check(dds_get_publication_matched_status(entity_.handle(), &status),
+        "dds_get_publication_matched_status");
+  return status.current_count;
+}
+
 Reader::Reader(const Participant& participant, const Topic& topic)
     : entity_(dds_create_reader(participant.handle(), topic.handle(), Qos(topic.channel()).get(),
                                 nullptr),
               "dds_create_reader") {}
+
+ParticipantGuid Reader::writer_participant(dds_instance_handle_t publication) const {
+  dds_builtintopic_endpoint_t* endpoint =
+      dds_get_matched_publication_data(entity_.handle(), publication);
+  if (endpoint == nullptr) throw TransportError("dds_get_matched_publication_data: no such writer");
+  ParticipantGuid guid{};
+  std::copy(std::begin(endpoint->participant_key.v), std::end(endpoint->participant_key.v),
+            guid.begin());
+  dds_builtintopic_free_endpoint(endpoint);
+  return guid;
+}
 
 WaitSet::WaitSet(const Participant& participant)
     : entity_(dds_create_waitset(participant.handle()), "dds_create_waitset") {}
@@ -118,8 +159,14 @@ void WaitSet::attach(const Reader& reader, dds_attach_t token) {
   conditions_.push_back(std::move(condition));
 }
 
+void WaitSet::attach_matched(const Writer& writer, dds_attach_t token) {
+  check(dds_set_status_mask(writer.handle(), DDS_PUBLICATION_MATCHED_STATUS),
+        "dds_set_status_mask");
+  check(dds_waitset_attach(entity_.handle(), writer.handle(), token), "dds_waitset_attach");
+}
+
 std::vector<dds_attach_t> WaitSet::wait(dds_duration_t timeout) const {
-  std::vector<dds_attach_t> ready(conditions_.size() + 1);
+  std::vector<dds_attach_t> ready(conditions_.size() + 16);
   const dds_return_t count = check(
       dds_waitset_wait(entity_.handle(), ready.data(), ready.size(), timeout), "dds_waitset_wait");
   ready.resize(static_cast<std::size_t>(count));

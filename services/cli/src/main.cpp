@@ -1,12 +1,43 @@
 // crashsweep: the command a user types. Results to stdout, logs and errors to stderr.
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
 #include <iostream>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
 #include "criteria_command.hpp"
 #include "exit_code.hpp"
+#include "query_command.hpp"
 #include "ride_command.hpp"
+#include "service_commands.hpp"
 #include "simulate_command.hpp"
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+
+void interrupt(int /*signal*/) { interrupted.store(true); }
+
+// colour only for a person at a terminal who has not asked for none (DESIGN 3.1, no-color.org)
+bool colour_for(int fd) {
+  const char* no_colour = std::getenv("NO_COLOR");
+  return isatty(fd) != 0 && (no_colour == nullptr || *no_colour == '\0');
+}
+
+// the options every command that talks to the services has
+void add_service_options(CLI::App* command, crashsweep::cli::ServiceOptions& options) {
+  command->add_option("--domain", options.domain,
+                      "DDS domain id of the services (default $CRASHSWEEP_DOMAIN or 0)");
+  command
+      ->add_option("--timeout-s", options.timeout_s,
+                   "how long to wait for a coordinator to answer, s")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace crashsweep::cli;
@@ -96,6 +127,69 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"table", "json"}))
       ->capture_default_str();
 
+  // crashsweep run JOB.toml
+  RunOptions run_options;
+  CLI::App* run_command = app.add_subcommand(
+      "run",
+      "Run a sweep job on this machine: a coordinator and workers as child processes over DDS on "
+      "loopback; prints the result table");
+  run_command->add_option("job", run_options.job_file, "job file (TOML, DESIGN 3.2)")->required();
+  run_command
+      ->add_option("--workers", run_options.workers,
+                   "worker processes (default: the number of cores)")
+      ->check(CLI::Range(1U, 64U));
+  run_command->add_option("--store", run_options.store, "SQLite summary store")
+      ->capture_default_str();
+  run_command->add_option("--format", run_options.format, "output format")
+      ->check(CLI::IsMember({"table", "csv", "json"}))
+      ->capture_default_str();
+  add_service_options(run_command, run_options.service);
+
+  // crashsweep submit JOB.toml
+  std::filesystem::path submit_file;
+  bool submit_wait = false;
+  ServiceOptions submit_options;
+  CLI::App* submit_command =
+      app.add_subcommand("submit", "Submit a sweep job to a running coordinator");
+  submit_command->add_option("job", submit_file, "job file (TOML)")->required();
+  submit_command->add_flag("--wait", submit_wait, "follow the job until it ends");
+  add_service_options(submit_command, submit_options);
+
+  // crashsweep status [JOB]
+  std::string status_job;
+  bool status_watch = false;
+  ServiceOptions status_options;
+  CLI::App* status_command =
+      app.add_subcommand("status", "Progress of the jobs a running coordinator reports");
+  status_command->add_option("job", status_job, "job name (default: every job)");
+  status_command->add_flag("--watch", status_watch, "follow the job until it ends");
+  add_service_options(status_command, status_options);
+
+  // crashsweep cancel JOB
+  std::string cancel_job_name;
+  ServiceOptions cancel_options;
+  CLI::App* cancel_command = app.add_subcommand("cancel", "Cancel a running job");
+  cancel_command->add_option("job", cancel_job_name, "job name or id")->required();
+  add_service_options(cancel_command, cancel_options);
+
+  // crashsweep query
+  QueryOptions query;
+  CLI::App* query_command =
+      app.add_subcommand("query", "Results of a job from the summary store, as a table");
+  query_command->add_option("--store", query.store, "SQLite summary store")->capture_default_str();
+  query_command->add_option("--job", query.job, "job name or id (default: the latest)");
+  query_command
+      ->add_option("--columns", query.columns,
+                   "columns: job, case_index, status, message, worker, attempt, cpu_s, "
+                   "any parameter, any metric")
+      ->delimiter(',');
+  query_command->add_option("--where", query.where, "NAME=VALUE filter (repeatable)");
+  query_command->add_option("--pivot", query.pivot, "ROW,COL: one metric as a two-way table");
+  query_command->add_option("--metric", query.metric, "the pivot's metric")->capture_default_str();
+  query_command->add_option("--format", query.format, "output format")
+      ->check(CLI::IsMember({"table", "csv", "json"}))
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -106,5 +200,29 @@ int main(int argc, char** argv) {
   if (criteria_command->parsed()) return run_criteria(criteria, std::cout, std::cerr);
   if (simulate_command->parsed()) return run_simulate(simulate, std::cout, std::cerr);
   if (ride_command->parsed()) return run_ride_command(ride_options, std::cout, std::cerr);
+  if (query_command->parsed()) {
+    query.colour = colour_for(STDOUT_FILENO);
+    return run_query(query, std::cout, std::cerr);
+  }
+
+  // the service commands stop cleanly on Ctrl-C (run stops its children)
+  std::signal(SIGINT, interrupt);
+  std::signal(SIGTERM, interrupt);
+  const bool progress = isatty(STDERR_FILENO) != 0;
+  if (run_command->parsed()) {
+    run_options.colour = colour_for(STDOUT_FILENO);
+    run_options.service.progress = progress;
+    return run_job(run_options, interrupted, std::cout, std::cerr);
+  }
+  if (submit_command->parsed()) {
+    submit_options.progress = progress;
+    return submit_job(submit_file, submit_wait, submit_options, interrupted, std::cout, std::cerr);
+  }
+  if (status_command->parsed()) {
+    status_options.progress = progress;
+    return job_status(status_job, status_watch, status_options, interrupted, std::cout, std::cerr);
+  }
+  if (cancel_command->parsed())
+    return cancel_job(cancel_job_name, cancel_options, interrupted, std::cout, std::cerr);
   return kExitInvalidInput;
 }

@@ -10,8 +10,8 @@
 #include <crashsweep/datafile/toml_fields.hpp>
 #include <crashsweep/planar/ride_simulation.hpp>
 
+#include "cpu_clock.hpp"
 #include "exit_code.hpp"
-#include "process_clock.hpp"
 #include "svg_plot.hpp"
 
 namespace crashsweep::cli {
@@ -112,9 +112,9 @@ nlohmann::ordered_json ride(const RideOptions& options) {
   settings.method = options.method == "bdf" ? planar::RideSettings::Method::kBdf
                                             : planar::RideSettings::Method::kAdams;
 
-  const double cpu_start = process_cpu_s();
+  const double cpu_start = thread_cpu_s();
   const planar::RideResult result = planar::run_ride(model, manoeuvre, settings);
-  const double cpu_s = process_cpu_s() - cpu_start;
+  const double cpu_s = thread_cpu_s() - cpu_start;
 
   // oscillations are measured about where the model sat before the first input
   const auto switches = manoeuvre.switch_times();

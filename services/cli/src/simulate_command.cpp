@@ -19,10 +19,10 @@
 #include <crashsweep/sim/ode_world.hpp>
 #include <crashsweep/sim/vehicle_model.hpp>
 
+#include "cpu_clock.hpp"
 #include "crash_json.hpp"
 #include "criteria_json.hpp"
 #include "exit_code.hpp"
-#include "process_clock.hpp"
 
 namespace crashsweep::cli {
 namespace {
@@ -138,11 +138,11 @@ nlohmann::ordered_json simulate_crash(const SimulateOptions& options, sim::Crash
   const sim::BodyModel body = sim::BodyModel::load(dir / "body_50th_male.toml");
   const sim::ContactTable contacts = sim::ContactTable::load(dir / "contact_laws.toml");
   const sim::PtwModel ptw = sim::PtwModel::load(dir / "ptw_sport.toml");
-  const double cpu_start = process_cpu_s();
+  const double cpu_start = thread_cpu_s();
   const sim::CrashResult run = sim::run_crash(crash, body, contacts, ptw);
   nlohmann::ordered_json result = crash_case_json(crash);
   result.update(crash_result_json(run));
-  result["cpu_s"] = process_cpu_s() - cpu_start;
+  result["cpu_s"] = thread_cpu_s() - cpu_start;
   if (!options.channels_dir.empty() && !run.sensors.channels.front().values.empty())
     write_crash_channels(options.channels_dir, run);
   return result;
@@ -166,7 +166,7 @@ nlohmann::ordered_json simulate(const SimulateOptions& options) {
   const sim::ContactTable contacts =
       sim::ContactTable::load(sim::model_data_dir() / "contact_laws.toml");
 
-  const double cpu_start = process_cpu_s();
+  const double cpu_start = thread_cpu_s();
   const sim::HeadDropResult run = sim::run_head_drop(drop, contacts);
 
   nlohmann::ordered_json result;
@@ -197,7 +197,7 @@ nlohmann::ordered_json simulate(const SimulateOptions& options) {
   result["max_penetration_m"] = run.max_penetration_m;
   result["contact_duration_s"] = run.contact_duration_s;
   result["simulated_s"] = run.simulated_s;
-  result["cpu_s"] = process_cpu_s() - cpu_start;
+  result["cpu_s"] = thread_cpu_s() - cpu_start;
 
   if (!options.channels_dir.empty() && !run.sensors.channels.front().values.empty()) {
     std::filesystem::create_directories(options.channels_dir);

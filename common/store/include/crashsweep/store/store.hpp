@@ -54,9 +54,18 @@ struct JobSummary {
   std::string scenario;
   std::string state;  ///< "running", "done" (every case terminal) or "cancelled"
   std::int64_t cases = 0;
-  std::int64_t done = 0;    ///< terminal with status ok
-  std::int64_t failed = 0;  ///< terminal with status diverged or failed
-  std::int64_t reused = 0;  ///< taken from stored results when the job was created
+  std::int64_t done = 0;           ///< terminal with status ok
+  std::int64_t failed = 0;         ///< terminal with status diverged or failed
+  std::int64_t reused = 0;         ///< taken from stored results when the job was created
+  std::vector<std::string> swept;  ///< the parameters the job's sweep varies, in file order
+};
+
+/// A case handed to a worker: the attempt numbers a case's hand-outs 1, 2, ...
+struct Handout {
+  std::int64_t job_id = 0;
+  std::int64_t case_index = 0;
+  std::string worker;
+  std::int64_t attempt = 1;
 };
 
 /// A case that still needs a result.
@@ -76,7 +85,13 @@ struct CaseRow {
   std::string message;
   CaseMetrics metrics;
   double cpu_s = 0.0;
+  std::string worker;        ///< who ran it (or runs it now)
+  std::int64_t attempt = 0;  ///< hand-outs so far (more than 1: it was re-assigned)
 };
+
+/// A case's parameters from the JSON object the store keeps them as (PendingCase and CaseRow
+/// parameters_json). Throws StoreError if the text is not such an object.
+study::CaseParameters parse_parameters(const std::string& parameters_json);
 
 /// The summary store (DESIGN 3.4): SQLite in WAL mode, one writer. Jobs, their cases (with the
 /// canonical key of each) and results kept by case key, so that a rerun or an overlapping sweep
@@ -96,9 +111,9 @@ class Store {
   /// different job file.
   JobSummary create_job(const study::Job& job, const std::string& model_version);
 
-  /// Marks cases as handed to `worker` with the given attempt (the coordinator's lease).
-  void mark_running(std::int64_t job_id, const std::vector<std::int64_t>& case_indices,
-                    const std::string& worker, std::int64_t attempt);
+  /// Marks cases as handed out (the coordinator's lease), in one transaction. A hand-out of a
+  /// case that is terminal, or not newer than its latest, changes nothing.
+  void mark_running(const std::vector<Handout>& handouts);
 
   /// Records a batch of outcomes in one transaction. An outcome for a case that is already
   /// terminal, or of an attempt older than the case's latest, is ignored (a late result of a

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -88,11 +89,18 @@ class Topic {
   Channel channel_;
 };
 
+/// A participant's GUID: what tells two endpoints belong to the same process.
+using ParticipantGuid = std::array<unsigned char, 16>;
+
 class Writer {
  public:
   Writer(const Participant& participant, const Topic& topic);
   /// Writes one sample of the topic's generated type. Throws TransportError.
   void write(const void* sample) const;
+  /// The participants of the readers this writer is matched with now. Throws TransportError.
+  [[nodiscard]] std::vector<ParticipantGuid> reader_participants() const;
+  /// How many readers this writer is matched with now. Throws TransportError.
+  [[nodiscard]] std::size_t matched_readers() const;
   [[nodiscard]] dds_entity_t handle() const { return entity_.handle(); }
 
  private:
@@ -108,18 +116,33 @@ class Reader {
   /// how many it took.
   template <typename Each>
   std::size_t take(Each&& each, std::size_t most = 64) const {
+    return take_with_info(
+        [&each](const void* sample, const dds_sample_info_t& info) {
+          if (info.valid_data) each(sample);
+        },
+        most);
+  }
+
+  /// The same for every sample, with its sample info: also the invalid ones that only tell of
+  /// an instance's state (a writer gone: NOT_ALIVE_NO_WRITERS), whose key fields are set.
+  template <typename Each>
+  std::size_t take_with_info(Each&& each, std::size_t most = 64) const {
     std::vector<void*> samples(most, nullptr);
     std::vector<dds_sample_info_t> infos(most);
     const dds_return_t taken = check(
         dds_take(entity_.handle(), samples.data(), infos.data(), most, static_cast<uint32_t>(most)),
         "dds_take");
-    for (dds_return_t i = 0; i < taken; ++i) {
-      if (infos[static_cast<std::size_t>(i)].valid_data) each(samples[static_cast<std::size_t>(i)]);
-    }
+    for (dds_return_t i = 0; i < taken; ++i)
+      each(static_cast<const void*>(samples[static_cast<std::size_t>(i)]),
+           infos[static_cast<std::size_t>(i)]);
     if (taken > 0)
       check(dds_return_loan(entity_.handle(), samples.data(), taken), "dds_return_loan");
     return static_cast<std::size_t>(taken);
   }
+
+  /// The participant of the writer of a sample (its info's publication_handle). Throws
+  /// TransportError if that writer is not matched (any more).
+  [[nodiscard]] ParticipantGuid writer_participant(dds_instance_handle_t publication) const;
 
   [[nodiscard]] dds_entity_t handle() const { return entity_.handle(); }
 
@@ -133,6 +156,8 @@ class WaitSet {
   explicit WaitSet(const Participant& participant);
   /// Wakes the waitset when `reader` has unread data; `token` comes back from wait().
   void attach(const Reader& reader, dds_attach_t token);
+  /// Wakes the waitset when `writer` is matched with a reader, or loses one.
+  void attach_matched(const Writer& writer, dds_attach_t token);
   /// Blocks until something attached is ready or `timeout` passes; returns the tokens of what
   /// is ready (empty on a timeout).
   std::vector<dds_attach_t> wait(dds_duration_t timeout) const;

@@ -1,0 +1,8 @@
+# what the coordinator, the workers and the cli say to each other over DDS: the topics' samples as
+# C++ values, and the model version both sides key cases by
+add_library(crashsweep_service STATIC src/messages.cpp src/model_version.cpp src/domain.cpp src/host.cpp)
+target_include_directories(crashsweep_service PUBLIC include)
+target_link_libraries(crashsweep_service
+  PUBLIC crashsweep_transport crashsweep_study
+  PRIVATE crashsweep_sim crashsweep_planar fmt::fmt)
+crashsweep_apply_warnings(crashsweep_service)

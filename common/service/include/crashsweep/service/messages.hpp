@@ -1,0 +1,110 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <crashsweep/study/parameters.hpp>
+#include <crashsweep/transport/dds.hpp>
+
+namespace crashsweep::service {
+
+// The six topics of DESIGN 3.3 as C++ values. Each has write(writer, value), which builds the
+// generated C sample over the value's own strings and writes it (throws transport::
+// TransportError), and a from_sample() for what a reader hands out.
+
+/// cli -> coordinator: a job file to run. `id` is the submission's own (unique per submit).
+struct Submission {
+  std::string id;
+  std::string name;
+  std::string spec_toml;
+  std::string source_path;
+  std::string submitter;
+};
+
+/// A job's state as the coordinator publishes it.
+enum class JobState { kQueued, kRunning, kCompleted, kFailed, kCancelled, kRejected };
+const char* to_string(JobState state);
+/// True once nothing more will happen to the job.
+bool is_terminal(JobState state);
+
+/// coordinator -> all: a job's progress. Keyed by the job's name; `submission` is the latest
+/// submission it answers (a rejected submission is answered under its own id as the key).
+struct Progress {
+  std::string job;
+  std::string name;
+  std::string submission;
+  JobState state = JobState::kQueued;
+  std::uint32_t total = 0;
+  std::uint32_t done = 0;
+  std::uint32_t failed = 0;
+  std::uint32_t running = 0;
+  std::uint32_t reused = 0;
+  double cases_per_second = 0.0;
+  double eta_s = 0.0;
+  std::string message;
+};
+
+/// worker -> coordinator: who a worker is and how busy.
+struct WorkerInfo {
+  std::string id;
+  std::string host;
+  std::int32_t pid = 0;
+  std::uint32_t slots = 0;
+  std::uint32_t free_slots = 0;
+  std::uint64_t completed = 0;
+  std::string model_version;
+};
+
+/// coordinator -> worker: one case for one named worker.
+struct Assignment {
+  std::string job;
+  std::uint32_t case_index = 0;
+  std::string worker;
+  std::uint32_t attempt = 0;
+  std::string scenario;
+  std::string case_key;
+  double lease_s = 0.0;
+  study::CaseParameters parameters;
+};
+
+/// worker -> coordinator: how a case ended. `status` is "ok", "diverged", "failed" or "invalid";
+/// metrics are named with their units (hic15_main, peak_g_floor, ...).
+struct Result {
+  std::string job;
+  std::uint32_t case_index = 0;
+  std::string worker;
+  std::uint32_t attempt = 0;
+  std::string status = "ok";
+  std::string message;
+  double cpu_s = 0.0;
+  double wall_s = 0.0;
+  std::vector<std::pair<std::string, double>> metrics;
+  std::string result_json = "{}";
+};
+
+/// cli -> coordinator: cancel a job (by name or store id).
+struct Control {
+  std::string job;
+};
+
+void write(const transport::Writer& writer, const Submission& submission);
+void write(const transport::Writer& writer, const Progress& progress);
+void write(const transport::Writer& writer, const WorkerInfo& worker);
+void write(const transport::Writer& writer, const Assignment& assignment);
+void write(const transport::Writer& writer, const Result& result);
+void write(const transport::Writer& writer, const Control& control);
+
+// `sample` points at the topic's generated type (what transport::Reader::take hands out)
+Submission submission_from(const void* sample);
+Progress progress_from(const void* sample);
+WorkerInfo worker_from(const void* sample);
+Assignment assignment_from(const void* sample);
+Result result_from(const void* sample);
+Control control_from(const void* sample);
+
+/// The key of an instance-state sample (no valid data): the worker id of a WorkerStatus sample.
+std::string worker_key_from(const void* sample);
+
+}  // namespace crashsweep::service

@@ -1,0 +1,286 @@
+#include <crashsweep.h>
+#include <stdexcept>
+
+#include <crashsweep/service/messages.hpp>
+
+namespace crashsweep::service {
+namespace {
+
+// the generated types hold char*; a write only reads them, so they may point into our strings
+char* text(const std::string& value) { return const_cast<char*>(value.c_str()); }
+
+std::string text(const char* value) {
+  return value != nullptr ? std::string(value) : std::string();
+}
+
+crashsweep_JobState to_idl(JobState state) {
+  switch (state) {
+    case JobState::kQueued:
+      return crashsweep_JOB_QUEUED;
+    case JobState::kRunning:
+      return crashsweep_JOB_RUNNING;
+    case JobState::kCompleted:
+      return crashsweep_JOB_COMPLETED;
+    case JobState::kFailed:
+      return crashsweep_JOB_FAILED;
+    case JobState::kCancelled:
+      return crashsweep_JOB_CANCELLED;
+    case JobState::kRejected:
+      return crashsweep_JOB_REJECTED;
+  }
+  throw std::invalid_argument("unknown job state");
+}
+
+JobState from_idl(crashsweep_JobState state) {
+  switch (state) {
+    case crashsweep_JOB_QUEUED:
+      return JobState::kQueued;
+    case crashsweep_JOB_RUNNING:
+      return JobState::kRunning;
+    case crashsweep_JOB_COMPLETED:
+      return JobState::kCompleted;
+    case crashsweep_JOB_FAILED:
+      return JobState::kFailed;
+    case crashsweep_JOB_CANCELLED:
+      return JobState::kCancelled;
+    case crashsweep_JOB_REJECTED:
+      return JobState::kRejected;
+  }
+  throw std::invalid_argument("unknown job state on the wire");
+}
+
+crashsweep_CaseStatus status_to_idl(const std::string& status) {
+  if (status == "ok") return crashsweep_CASE_OK;
+  if (status == "diverged") return crashsweep_CASE_DIVERGED;
+  if (status == "invalid") return crashsweep_CASE_INVALID;
+  if (status == "cancelled") return crashsweep_CASE_CANCELLED;
+  return crashsweep_CASE_FAILED;
+}
+
+std::string status_from_idl(crashsweep_CaseStatus status) {
+  switch (status) {
+    case crashsweep_CASE_OK:
+      return "ok";
+    case crashsweep_CASE_DIVERGED:
+      return "diverged";
+    case crashsweep_CASE_INVALID:
+      return "invalid";
+    case crashsweep_CASE_CANCELLED:
+      return "cancelled";
+    case crashsweep_CASE_FAILED:
+      break;
+  }
+  return "failed";
+}
+
+}  // namespace
+
+const char* to_string(JobState state) {
+  switch (state) {
+    case JobState::kQueued:
+      return "queued";
+    case JobState::kRunning:
+      return "running";
+    case JobState::kCompleted:
+      return "completed";
+    case JobState::kFailed:
+      return "failed";
+    case JobState::kCancelled:
+      return "cancelled";
+    case JobState::kRejected:
+      return "rejected";
+  }
+  return "unknown";
+}
+
+bool is_terminal(JobState state) {
+  return state != JobState::kQueued && state != JobState::kRunning;
+}
+
+void write(const transport::Writer& writer, const Submission& submission) {
+  crashsweep_JobSubmit sample{};
+  sample.job_id = text(submission.id);
+  sample.name = text(submission.name);
+  sample.spec_toml = text(submission.spec_toml);
+  sample.source_path = text(submission.source_path);
+  sample.submitter = text(submission.submitter);
+  writer.write(&sample);
+}
+
+void write(const transport::Writer& writer, const Progress& progress) {
+  crashsweep_JobStatus sample{};
+  sample.job_id = text(progress.job);
+  sample.name = text(progress.name);
+  sample.submission_id = text(progress.submission);
+  sample.state = to_idl(progress.state);
+  sample.cases_total = progress.total;
+  sample.cases_done = progress.done;
+  sample.cases_failed = progress.failed;
+  sample.cases_running = progress.running;
+  sample.cases_reused = progress.reused;
+  sample.cases_per_second = progress.cases_per_second;
+  sample.eta_s = progress.eta_s;
+  sample.message = text(progress.message);
+  writer.write(&sample);
+}
+
+void write(const transport::Writer& writer, const WorkerInfo& worker) {
+  crashsweep_WorkerStatus sample{};
+  sample.worker_id = text(worker.id);
+  sample.host = text(worker.host);
+  sample.pid = worker.pid;
+  sample.slots = worker.slots;
+  sample.free_slots = worker.free_slots;
+  sample.cases_completed = worker.completed;
+  sample.model_version = text(worker.model_version);
+  writer.write(&sample);
+}
+
+void write(const transport::Writer& writer, const Assignment& assignment) {
+  // the parameters' names and texts stay in `assignment` while the sample points at them
+  std::vector<crashsweep_CaseParameter> parameters;
+  parameters.reserve(assignment.parameters.size());
+  for (const auto& [name, value] : assignment.parameters) {
+    crashsweep_CaseParameter parameter{};
+    parameter.name = text(name);
+    static const std::string kNoText;
+    parameter.text_value = text(kNoText);
+    if (const auto* number = std::get_if<double>(&value)) {
+      parameter.kind = crashsweep_PARAM_NUMBER;
+      parameter.number_value = *number;
+    } else if (const auto* flag = std::get_if<bool>(&value)) {
+      parameter.kind = crashsweep_PARAM_BOOLEAN;
+      parameter.boolean_value = *flag;
+    } else {
+      parameter.kind = crashsweep_PARAM_TEXT;
+      parameter.text_value = text(std::get<std::string>(value));
+    }
+    parameters.push_back(parameter);
+  }
+  crashsweep_CaseAssignment sample{};
+  sample.job_id = text(assignment.job);
+  sample.case_index = assignment.case_index;
+  sample.worker_id = text(assignment.worker);
+  sample.attempt = assignment.attempt;
+  sample.scenario = text(assignment.scenario);
+  sample.case_key = text(assignment.case_key);
+  sample.lease_s = assignment.lease_s;
+  sample.parameters._maximum = static_cast<uint32_t>(parameters.size());
+  sample.parameters._length = static_cast<uint32_t>(parameters.size());
+  sample.parameters._buffer = parameters.data();
+  sample.parameters._release = false;
+  writer.write(&sample);
+}
+
+void write(const transport::Writer& writer, const Result& result) {
+  std::vector<crashsweep_Metric> metrics;
+  metrics.reserve(result.metrics.size());
+  for (const auto& [name, value] : result.metrics) metrics.push_back({text(name), value});
+  crashsweep_CaseResult sample{};
+  sample.job_id = text(result.job);
+  sample.case_index = result.case_index;
+  sample.worker_id = text(result.worker);
+  sample.attempt = result.attempt;
+  sample.status = status_to_idl(result.status);
+  sample.message = text(result.message);
+  sample.cpu_s = result.cpu_s;
+  sample.wall_s = result.wall_s;
+  sample.metrics._maximum = static_cast<uint32_t>(metrics.size());
+  sample.metrics._length = static_cast<uint32_t>(metrics.size());
+  sample.metrics._buffer = metrics.data();
+  sample.metrics._release = false;
+  sample.result_json = text(result.result_json);
+  writer.write(&sample);
+}
+
+void write(const transport::Writer& writer, const Control& control) {
+  crashsweep_JobControl sample{};
+  sample.job_id = text(control.job);
+  sample.action = crashsweep_CONTROL_CANCEL;
+  writer.write(&sample);
+}
+
+Submission submission_from(const void* sample) {
+  const auto& s = *static_cast<const crashsweep_JobSubmit*>(sample);
+  return {text(s.job_id), text(s.name), text(s.spec_toml), text(s.source_path), text(s.submitter)};
+}
+
+Progress progress_from(const void* sample) {
+  const auto& s = *static_cast<const crashsweep_JobStatus*>(sample);
+  Progress progress;
+  progress.job = text(s.job_id);
+  progress.name = text(s.name);
+  progress.submission = text(s.submission_id);
+  progress.state = from_idl(s.state);
+  progress.total = s.cases_total;
+  progress.done = s.cases_done;
+  progress.failed = s.cases_failed;
+  progress.running = s.cases_running;
+  progress.reused = s.cases_reused;
+  progress.cases_per_second = s.cases_per_second;
+  progress.eta_s = s.eta_s;
+  progress.message = text(s.message);
+  return progress;
+}
+
+WorkerInfo worker_from(const void* sample) {
+  const auto& s = *static_cast<const crashsweep_WorkerStatus*>(sample);
+  return {text(s.worker_id), text(s.host),         s.pid, s.slots, s.free_slots,
+          s.cases_completed, text(s.model_version)};
+}
+
+std::string worker_key_from(const void* sample) {
+  return text(static_cast<const crashsweep_WorkerStatus*>(sample)->worker_id);
+}
+
+Assignment assignment_from(const void* sample) {
+  const auto& s = *static_cast<const crashsweep_CaseAssignment*>(sample);
+  Assignment assignment;
+  assignment.job = text(s.job_id);
+  assignment.case_index = s.case_index;
+  assignment.worker = text(s.worker_id);
+  assignment.attempt = s.attempt;
+  assignment.scenario = text(s.scenario);
+  assignment.case_key = text(s.case_key);
+  assignment.lease_s = s.lease_s;
+  for (uint32_t i = 0; i < s.parameters._length; ++i) {
+    const crashsweep_CaseParameter& parameter = s.parameters._buffer[i];
+    study::ParameterValue value;
+    switch (parameter.kind) {
+      case crashsweep_PARAM_NUMBER:
+        value = parameter.number_value;
+        break;
+      case crashsweep_PARAM_BOOLEAN:
+        value = parameter.boolean_value;
+        break;
+      case crashsweep_PARAM_TEXT:
+        value = text(parameter.text_value);
+        break;
+    }
+    assignment.parameters.emplace(text(parameter.name), std::move(value));
+  }
+  return assignment;
+}
+
+Result result_from(const void* sample) {
+  const auto& s = *static_cast<const crashsweep_CaseResult*>(sample);
+  Result result;
+  result.job = text(s.job_id);
+  result.case_index = s.case_index;
+  result.worker = text(s.worker_id);
+  result.attempt = s.attempt;
+  result.status = status_from_idl(s.status);
+  result.message = text(s.message);
+  result.cpu_s = s.cpu_s;
+  result.wall_s = s.wall_s;
+  for (uint32_t i = 0; i < s.metrics._length; ++i)
+    result.metrics.emplace_back(text(s.metrics._buffer[i].name), s.metrics._buffer[i].value);
+  result.result_json = text(s.result_json);
+  return result;
+}
+
+Control control_from(const void* sample) {
+  return {text(static_cast<const crashsweep_JobControl*>(sample)->job_id)};
+}
+
+}  // namespace crashsweep::service

@@ -1,0 +1,15 @@
+#pragma once
+
+#include <ctime>
+
+namespace crashsweep::cli {
+
+/// CPU time the calling thread has used so far, s (what a case's cpu_s reports: a case runs on
+/// one thread, and a worker runs one case per slot thread).
+inline double thread_cpu_s() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+}  // namespace crashsweep::cli

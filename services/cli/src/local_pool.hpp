@@ -1,0 +1,46 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+#include <dds/dds.h>
+
+namespace crashsweep::cli {
+
+/// A coordinator and workers as child processes of this one, on one DDS domain (what
+/// `crashsweep run` starts). Their logs go to `log`. They are stopped (SIGTERM, then SIGKILL
+/// after a grace period) when this goes, and get SIGTERM if this process dies first.
+class LocalPool {
+ public:
+  /// Starts the coordinator on `store` and `workers` workers of one slot each. Throws
+  /// std::runtime_error if a program cannot be found or started.
+  LocalPool(const std::filesystem::path& store, dds_domainid_t domain, unsigned workers,
+            const std::filesystem::path& log);
+  ~LocalPool();
+  LocalPool(const LocalPool&) = delete;
+  LocalPool& operator=(const LocalPool&) = delete;
+
+  /// Stops every child and waits for it. Safe to call twice.
+  void stop();
+
+  /// True while the coordinator runs.
+  [[nodiscard]] bool coordinator_alive() const;
+
+ private:
+  pid_t start(const std::filesystem::path& program, const std::vector<std::string>& arguments);
+
+  std::filesystem::path log_;
+  pid_t coordinator_ = -1;
+  std::vector<pid_t> children_;
+};
+
+/// A service program: beside the running crashsweep binary if it is there (an installation),
+/// else where the build put it. Throws std::runtime_error if neither exists.
+std::filesystem::path service_program(const std::string& name);
+
+/// The Cyclone DDS configuration for one machine (deploy/cyclonedds/loopback.xml, built in).
+const char* loopback_config();
+
+}  // namespace crashsweep::cli

@@ -1,0 +1,313 @@
+#include "query_command.hpp"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <ostream>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "exit_code.hpp"
+
+namespace crashsweep::cli {
+namespace {
+
+const std::vector<std::string>& metric_names() {
+  static const std::vector<std::string> names{"hic15_main",  "hic36_main",      "peak_g_main",
+                                              "hic15_floor", "hic36_floor",     "peak_g_floor",
+                                              "thac",        "throw_distance_m"};
+  return names;
+}
+
+std::optional<double> metric(const store::CaseMetrics& m, const std::string& name) {
+  if (name == "hic15_main") return m.hic15_main;
+  if (name == "hic36_main") return m.hic36_main;
+  if (name == "peak_g_main") return m.peak_g_main;
+  if (name == "hic15_floor") return m.hic15_floor;
+  if (name == "hic36_floor") return m.hic36_floor;
+  if (name == "peak_g_floor") return m.peak_g_floor;
+  if (name == "thac") return m.thac;
+  if (name == "throw_distance_m") return m.throw_distance_m;
+  return std::nullopt;
+}
+
+bool is_metric(const std::string& name) {
+  return std::find(metric_names().begin(), metric_names().end(), name) != metric_names().end();
+}
+
+// one case as named cells: numbers stay numbers (for JSON and for comparing)
+struct Row {
+  std::map<std::string, nlohmann::json> cells;
+};
+
+Row row_of(const store::CaseRow& row) {
+  Row r;
+  r.cells["job"] = row.job;
+  r.cells["case_index"] = row.case_index;
+  r.cells["status"] = row.status;
+  r.cells["message"] = row.message;
+  r.cells["worker"] = row.worker;
+  r.cells["attempt"] = row.attempt;
+  r.cells["cpu_s"] = row.cpu_s;
+  const nlohmann::json parameters = nlohmann::json::parse(row.parameters_json);
+  for (const auto& [name, value] : parameters.items()) {
+    // flags read as a user writes them in a table
+    r.cells[name] = value.is_boolean() ? nlohmann::json(value.get<bool>() ? "on" : "off") : value;
+  }
+  for (const auto& name : metric_names()) {
+    const auto value = metric(row.metrics, name);
+    r.cells[name] = value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+  }
+  return r;
+}
+
+std::string cell_text(const nlohmann::json& value) {
+  if (value.is_null()) return "";
+  if (value.is_string()) return value.get<std::string>();
+  if (value.is_number_integer()) return std::to_string(value.get<std::int64_t>());
+  if (value.is_number()) return fmt::format("{:.6g}", value.get<double>());
+  return value.dump();
+}
+
+// a filter NAME=VALUE: numbers compare as numbers, the rest as text
+bool matches(const Row& row, const std::string& filter) {
+  const auto equals = filter.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw std::invalid_argument(fmt::format("--where '{}': expected NAME=VALUE", filter));
+  const std::string name = filter.substr(0, equals);
+  const std::string wanted = filter.substr(equals + 1);
+  const auto found = row.cells.find(name);
+  if (found == row.cells.end())
+    throw std::invalid_argument(fmt::format("--where '{}': no column {}", filter, name));
+  const nlohmann::json& value = found->second;
+  if (value.is_number()) {
+    try {
+      std::size_t used = 0;
+      const double number = std::stod(wanted, &used);
+      return used == wanted.size() && number == value.get<double>();
+    } catch (const std::logic_error&) {
+      throw std::invalid_argument(fmt::format("--where '{}': {} is a number", filter, name));
+    }
+  }
+  const std::string text = cell_text(value);
+  if (wanted == "true" || wanted == "false")
+    return text == (wanted == "true" ? "on" : "off") || text == wanted;
+  return text == wanted;
+}
+
+// injury criteria coloured by how close they come to the usual limits
+std::string coloured(const std::string& column, const nlohmann::json& value,
+                     const std::string& text) {
+  if (!value.is_number()) return text;
+  const double v = value.get<double>();
+  double amber = 0.0;
+  double red = 0.0;
+  if (column.starts_with("hic")) {
+    amber = 700.0;  // FMVSS 208 HIC15 limit
+    red = 1000.0;   // HIC36 limit, and about a 50 % risk of skull fracture
+  } else if (column.starts_with("peak_g")) {
+    amber = 150.0;
+    red = 275.0;  // ECE R22.05 helmet peak limit
+  } else {
+    return text;
+  }
+  const char* code = v >= red ? "\x1b[31m" : v >= amber ? "\x1b[33m" : "\x1b[32m";
+  return std::string(code) + text + "\x1b[0m";
+}
+
+// `bands`: the column whose colour bands every cell but the first follows (a pivot's metric);
+// empty: each column its own
+std::string table(const std::vector<std::string>& columns, const std::vector<Row>& rows,
+                  bool colour, const std::string& bands = "") {
+  std::vector<std::size_t> widths;
+  for (const auto& column : columns) {
+    std::size_t width = column.size();
+    for (const auto& row : rows) width = std::max(width, cell_text(row.cells.at(column)).size());
+    widths.push_back(width);
+  }
+  std::string text;
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    text += fmt::format("{:<{}}{}", columns[c], widths[c], c + 1 < columns.size() ? "  " : "\n");
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const auto& value = row.cells.at(columns[c]);
+      const std::string shown = value.is_null() ? "-" : cell_text(value);
+      const std::string padded = fmt::format("{:<{}}", shown, widths[c]);
+      const std::string& band = bands.empty() ? columns[c] : c == 0 ? columns[c] : bands;
+      text += (colour ? coloured(band, value, padded) : padded);
+      text += c + 1 < columns.size() ? "  " : "\n";
+    }
+  }
+  return text;
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+std::string csv(const std::vector<std::string>& columns, const std::vector<Row>& rows) {
+  std::string text;
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    text += csv_field(columns[c]) + (c + 1 < columns.size() ? "," : "\n");
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const auto& value = row.cells.at(columns[c]);
+      // full precision in a file meant for other programs
+      const std::string shown =
+          value.is_number_float() ? fmt::format("{:.17g}", value.get<double>()) : cell_text(value);
+      text += csv_field(shown) + (c + 1 < columns.size() ? "," : "\n");
+    }
+  }
+  return text;
+}
+
+bool numeric_less(const nlohmann::json& a, const nlohmann::json& b) {
+  if (a.is_number() && b.is_number()) return a.get<double>() < b.get<double>();
+  return cell_text(a) < cell_text(b);
+}
+
+std::string pivot(const std::vector<Row>& rows, const QueryOptions& options) {
+  const auto comma = options.pivot.find(',');
+  if (comma == std::string::npos)
+    throw std::invalid_argument(fmt::format("--pivot '{}': expected ROW,COL", options.pivot));
+  const std::string row_name = options.pivot.substr(0, comma);
+  const std::string column_name = options.pivot.substr(comma + 1);
+  if (!is_metric(options.metric))
+    throw std::invalid_argument(
+        fmt::format("--metric {}: not a metric (hic15_main, ...)", options.metric));
+  std::vector<nlohmann::json> row_values;
+  std::vector<nlohmann::json> column_values;
+  std::map<std::pair<std::string, std::string>, std::vector<nlohmann::json>> cells;
+  for (const auto& row : rows) {
+    for (const auto& name : {row_name, column_name}) {
+      if (!row.cells.contains(name))
+        throw std::invalid_argument(fmt::format("--pivot: no column {}", name));
+    }
+    const auto& r = row.cells.at(row_name);
+    const auto& c = row.cells.at(column_name);
+    if (std::find(row_values.begin(), row_values.end(), r) == row_values.end())
+      row_values.push_back(r);
+    if (std::find(column_values.begin(), column_values.end(), c) == column_values.end())
+      column_values.push_back(c);
+    cells[{cell_text(r), cell_text(c)}].push_back(row.cells.at(options.metric));
+  }
+  std::sort(row_values.begin(), row_values.end(), numeric_less);
+  std::sort(column_values.begin(), column_values.end(), numeric_less);
+  for (const auto& [at, values] : cells) {
+    if (values.size() > 1)
+      throw std::invalid_argument(fmt::format(
+          "--pivot: {} cases at {}={}, {}={}; narrow it with --where (for example on a parameter "
+          "the pivot does not show)",
+          values.size(), row_name, at.first, column_name, at.second));
+  }
+  // the pivot as rows of a table: the first column holds the row parameter's values
+  std::vector<std::string> columns{fmt::format("{} \\ {}", row_name, column_name)};
+  for (const auto& c : column_values) columns.push_back(cell_text(c));
+  std::vector<Row> table_rows;
+  for (const auto& r : row_values) {
+    Row out;
+    out.cells[columns.front()] = cell_text(r);
+    for (std::size_t i = 0; i < column_values.size(); ++i) {
+      const auto found = cells.find({cell_text(r), cell_text(column_values[i])});
+      out.cells[columns[i + 1]] =
+          found == cells.end() ? nlohmann::json(nullptr) : found->second.front();
+    }
+    table_rows.push_back(std::move(out));
+  }
+  if (options.format == "csv") return csv(columns, table_rows);
+  if (options.format == "json") {
+    nlohmann::ordered_json json;
+    json["metric"] = options.metric;
+    json["rows"] = row_name;
+    json["columns"] = column_name;
+    json["table"] = nlohmann::ordered_json::array();
+    for (const auto& row : table_rows) {
+      nlohmann::ordered_json line;
+      for (const auto& column : columns) line[column] = row.cells.at(column);
+      json["table"].push_back(line);
+    }
+    return json.dump(2) + "\n";
+  }
+  return fmt::format("{}\n", options.metric) +
+         table(columns, table_rows, options.colour, options.metric);
+}
+
+}  // namespace
+
+std::string query_text(const store::Store& store, const store::JobSummary& job,
+                       const QueryOptions& options) {
+  std::vector<Row> rows;
+  for (const auto& row : store.rows(job.id)) rows.push_back(row_of(row));
+  std::vector<Row> kept;
+  for (auto& row : rows) {
+    if (std::all_of(options.where.begin(), options.where.end(),
+                    [&](const std::string& filter) { return matches(row, filter); }))
+      kept.push_back(std::move(row));
+  }
+  if (!options.pivot.empty()) return pivot(kept, options);
+
+  std::vector<std::string> columns = options.columns;
+  if (columns.empty()) {
+    columns = {"job", "case_index", "status"};
+    columns.insert(columns.end(), job.swept.begin(), job.swept.end());
+    columns.insert(columns.end(), metric_names().begin(), metric_names().begin() + 6);
+  }
+  for (const auto& column : columns) {
+    for (const auto& row : kept) {
+      if (!row.cells.contains(column))
+        throw std::invalid_argument(fmt::format("--columns: no column {}", column));
+    }
+  }
+  if (options.format == "csv") return csv(columns, kept);
+  if (options.format == "json") {
+    nlohmann::ordered_json json = nlohmann::ordered_json::array();
+    for (const auto& row : kept) {
+      nlohmann::ordered_json line;
+      for (const auto& column : columns) line[column] = row.cells.at(column);
+      json.push_back(line);
+    }
+    return json.dump(2) + "\n";
+  }
+  return table(columns, kept, options.colour);
+}
+
+int run_query(const QueryOptions& options, std::ostream& out, std::ostream& err) {
+  if (!std::filesystem::exists(options.store)) {
+    err << "crashsweep query: no store at " << options.store.string() << '\n';
+    return kExitInvalidInput;
+  }
+  try {
+    const store::Store store(options.store);
+    std::optional<store::JobSummary> job;
+    if (options.job.empty()) {
+      const auto all = store.jobs();
+      if (!all.empty()) job = all.back();
+    } else {
+      job = store.job(options.job);
+    }
+    if (!job) {
+      err << "crashsweep query: " << options.store.string() << ": no job "
+          << (options.job.empty() ? "in the store" : options.job) << '\n';
+      return kExitInvalidInput;
+    }
+    out << query_text(store, *job, options);
+  } catch (const std::invalid_argument& error) {
+    err << "crashsweep query: " << error.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const store::StoreError& error) {
+    err << "crashsweep query: " << error.what() << '\n';
+    return kExitServiceUnavailable;
+  }
+  return kExitOk;
+}
+
+}  // namespace crashsweep::cli

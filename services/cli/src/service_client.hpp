@@ -1,0 +1,58 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include <crashsweep/service/messages.hpp>
+#include <crashsweep/study/job_file.hpp>
+#include <crashsweep/transport/dds.hpp>
+
+namespace crashsweep::cli {
+
+/// A coordinator could not be reached (nothing answered in time).
+class ServiceUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The cli's side of DESIGN 3.3: submits jobs and cancels them, follows JobStatus.
+class ServiceClient {
+ public:
+  /// Throws transport::TransportError if DDS cannot be set up.
+  explicit ServiceClient(dds_domainid_t domain);
+
+  /// Submits a job file (as written; `job` is its parsed form) and returns the submission id.
+  /// Waits up to `timeout` for a coordinator to be listening; throws ServiceUnavailable if none.
+  std::string submit(const study::Job& job, const std::filesystem::path& source,
+                     std::chrono::milliseconds timeout);
+
+  /// Asks the coordinator to cancel a job (name or id). Throws ServiceUnavailable as submit().
+  void cancel(const std::string& job, std::chrono::milliseconds timeout);
+
+  /// Hands every JobStatus that arrives to `each` until it returns true (then returns true),
+  /// `timeout` passes or `interrupted` turns true (then false). Late joiners see each job's
+  /// latest status first.
+  bool follow(const std::function<bool(const service::Progress&)>& each,
+              std::chrono::milliseconds timeout, const std::atomic<bool>& interrupted);
+
+ private:
+  void wait_matched(const transport::Writer& writer, std::chrono::milliseconds timeout,
+                    const char* what);
+
+  transport::Participant participant_;
+  transport::Topic submit_topic_;
+  transport::Topic status_topic_;
+  transport::Topic control_topic_;
+  transport::Writer submit_writer_;
+  transport::Reader status_reader_;
+  transport::Writer control_writer_;
+  transport::WaitSet status_waitset_;
+};
+
+/// The waiting of a command that follows a job: a whole job has no deadline of its own.
+inline constexpr std::chrono::milliseconds kForever = std::chrono::hours(24 * 365);
+
+}  // namespace crashsweep::cli

@@ -1,0 +1,250 @@
+#include "service_commands.hpp"
+
+#include <cstdlib>
+#include <map>
+#include <ostream>
+#include <thread>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <crashsweep/datafile/toml_fields.hpp>
+#include <crashsweep/service/domain.hpp>
+#include <crashsweep/store/store.hpp>
+#include <crashsweep/study/job_file.hpp>
+
+#include "exit_code.hpp"
+#include "local_pool.hpp"
+#include "query_command.hpp"
+#include "service_client.hpp"
+
+namespace crashsweep::cli {
+namespace {
+
+using service::JobState;
+using service::Progress;
+
+std::chrono::milliseconds milliseconds(double seconds) {
+  return std::chrono::milliseconds(static_cast<std::int64_t>(1000.0 * seconds));
+}
+
+dds_domainid_t domain_of(const ServiceOptions& options) {
+  return options.domain ? service::require_domain(*options.domain)
+                        : service::domain_from_environment();
+}
+
+std::string progress_line(const Progress& p) {
+  const std::uint32_t finished = p.done + p.failed;
+  const double share = p.total > 0 ? static_cast<double>(finished) / p.total : 1.0;
+  constexpr int kWidth = 30;
+  const int filled = static_cast<int>(share * kWidth);
+  std::string bar(static_cast<std::size_t>(filled), '#');
+  bar.resize(kWidth, '.');
+  const std::string eta = p.eta_s >= 0.0 ? fmt::format("ETA {:.0f} s", p.eta_s) : "ETA -";
+  return fmt::format("{} [{}] {}/{} done, {} failed, {} running, {} reused, {:.2f} cases/s, {}",
+                     p.name, bar, finished, p.total, p.failed, p.running, p.reused,
+                     p.cases_per_second, eta);
+}
+
+// follows one submission to its end: accepted under the job's name, or rejected under its id
+std::optional<Progress> follow_submission(ServiceClient& client, const std::string& name,
+                                          const std::string& submission,
+                                          const ServiceOptions& options,
+                                          const std::atomic<bool>& interrupted, bool to_the_end,
+                                          std::ostream& err) {
+  std::optional<Progress> last;
+  bool drawn = false;
+  client.follow(
+      [&](const Progress& p) {
+        const bool ours = (p.job == submission && p.state == JobState::kRejected) ||
+                          (p.job == name && p.submission == submission);
+        if (!ours) return false;
+        last = p;
+        if (options.progress && p.state != JobState::kRejected) {
+          err << '\r' << progress_line(p) << "\x1b[K" << std::flush;
+          drawn = true;
+        }
+        return !to_the_end || service::is_terminal(p.state);
+      },
+      to_the_end ? kForever : milliseconds(options.timeout_s), interrupted);
+  if (drawn) err << '\n';
+  return last;
+}
+
+int report_end(const Progress& p, std::ostream& err) {
+  if (p.state == JobState::kRejected) {
+    err << "crashsweep: job rejected: " << p.message << '\n';
+    return kExitInvalidInput;
+  }
+  err << fmt::format("job {} {}: {}\n", p.name, service::to_string(p.state), p.message);
+  if (p.state == JobState::kCancelled) return kExitCasesFailed;
+  return p.failed > 0 ? kExitCasesFailed : kExitOk;
+}
+
+// a domain of its own for each `run`, so two runs on one machine do not share workers
+dds_domainid_t private_domain() { return static_cast<dds_domainid_t>(100 + getpid() % 130); }
+
+}  // namespace
+
+int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std::ostream& out,
+            std::ostream& err) {
+  study::Job job;
+  dds_domainid_t domain = 0;
+  try {
+    job = study::load_job(options.job_file);
+    domain = options.service.domain ? service::require_domain(*options.service.domain)
+                                    : private_domain();
+  } catch (const datafile::DataFileError& error) {
+    err << "crashsweep run: " << error.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const std::invalid_argument& error) {
+    err << "crashsweep run: " << error.what() << '\n';
+    return kExitInvalidInput;
+  }
+  // the children inherit the configuration: loopback, unless the user gave one
+  if (std::getenv("CYCLONEDDS_URI") == nullptr) setenv("CYCLONEDDS_URI", loopback_config(), 1);
+  const unsigned workers =
+      options.workers > 0 ? options.workers : std::max(1U, std::thread::hardware_concurrency());
+  const std::filesystem::path log = options.store.string() + ".log";
+  std::optional<Progress> end;
+  try {
+    LocalPool pool(options.store, domain, workers, log);
+    ServiceClient client(domain);
+    err << fmt::format("crashsweep run: job {} ({} cases) on {} worker(s), store {}, logs {}\n",
+                       job.name, job.cases.size(), workers, options.store.string(), log.string());
+    const std::string submission =
+        client.submit(job, options.job_file, milliseconds(options.service.timeout_s));
+    end = follow_submission(client, job.name, submission, options.service, interrupted, true, err);
+    pool.stop();
+  } catch (const ServiceUnavailable& error) {
+    err << "crashsweep run: " << error.what() << "; see " << log.string() << '\n';
+    return kExitServiceUnavailable;
+  } catch (const std::runtime_error& error) {
+    err << "crashsweep run: the services could not start: " << error.what() << '\n';
+    return kExitServiceUnavailable;
+  }
+  if (!end || !service::is_terminal(end->state)) {
+    err << "crashsweep run: interrupted; the store keeps what finished, and `crashsweep run` "
+           "again resumes the rest\n";
+    return kExitCasesFailed;
+  }
+  const int code = report_end(*end, err);
+  if (end->state == JobState::kRejected) return code;
+  try {
+    const store::Store store(options.store);
+    const auto summary = store.job(job.name);
+    if (!summary) throw store::StoreError("the job is not in the store");
+    QueryOptions query;
+    query.format = options.format;
+    query.colour = options.colour;
+    out << query_text(store, *summary, query);
+  } catch (const std::exception& error) {
+    err << "crashsweep run: cannot read the results: " << error.what() << '\n';
+    return kExitServiceUnavailable;
+  }
+  return code;
+}
+
+int submit_job(const std::filesystem::path& job_file, bool wait, const ServiceOptions& options,
+               const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err) {
+  study::Job job;
+  dds_domainid_t domain = 0;
+  try {
+    job = study::load_job(job_file);
+    domain = domain_of(options);
+  } catch (const datafile::DataFileError& error) {
+    err << "crashsweep submit: " << error.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const std::invalid_argument& error) {
+    err << "crashsweep submit: " << error.what() << '\n';
+    return kExitInvalidInput;
+  }
+  try {
+    ServiceClient client(domain);
+    const std::string submission = client.submit(job, job_file, milliseconds(options.timeout_s));
+    const auto answer =
+        follow_submission(client, job.name, submission, options, interrupted, wait, err);
+    if (!answer) {
+      err << "crashsweep submit: the coordinator did not answer\n";
+      return kExitServiceUnavailable;
+    }
+    if (answer->state == JobState::kRejected || service::is_terminal(answer->state))
+      return report_end(*answer, err);
+    out << fmt::format("job {} accepted: {} cases, {} reused\n", answer->name, answer->total,
+                       answer->reused);
+    return kExitOk;
+  } catch (const std::runtime_error& error) {
+    err << "crashsweep submit: " << error.what() << '\n';
+    return kExitServiceUnavailable;
+  }
+}
+
+int job_status(const std::string& job, bool watch, const ServiceOptions& options,
+               const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err) {
+  try {
+    ServiceClient client(domain_of(options));
+    std::map<std::string, Progress> latest;
+    // late-joiner history arrives at once; a short wait collects every job's latest
+    client.follow(
+        [&](const Progress& p) {
+          if (p.state == JobState::kRejected) return false;
+          latest[p.name] = p;
+          if (!watch || job.empty() || p.name != job) return false;
+          if (options.progress) err << '\r' << progress_line(p) << "\x1b[K" << std::flush;
+          return service::is_terminal(p.state);
+        },
+        watch && !job.empty() ? kForever : std::chrono::milliseconds(1500), interrupted);
+    if (watch && options.progress) err << '\n';
+    if (!job.empty()) {
+      std::erase_if(latest, [&](const auto& entry) { return entry.first != job; });
+      if (latest.empty()) {
+        err << "crashsweep status: no coordinator reports a job " << job << '\n';
+        return kExitServiceUnavailable;
+      }
+    }
+    if (latest.empty()) {
+      err << "crashsweep status: no coordinator reports any job on this DDS domain\n";
+      return kExitServiceUnavailable;
+    }
+    out << fmt::format("{:<28}{:<11}{:>8}{:>8}{:>8}{:>8}{:>8}{:>10}{:>9}\n", "job", "state", "done",
+                       "failed", "running", "total", "reused", "cases/s", "eta_s");
+    for (const auto& [name, p] : latest) {
+      out << fmt::format("{:<28}{:<11}{:>8}{:>8}{:>8}{:>8}{:>8}{:>10.2f}{:>9.0f}\n", name,
+                         service::to_string(p.state), p.done, p.failed, p.running, p.total,
+                         p.reused, p.cases_per_second, std::max(0.0, p.eta_s));
+    }
+    return kExitOk;
+  } catch (const std::invalid_argument& error) {
+    err << "crashsweep status: " << error.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const std::runtime_error& error) {
+    err << "crashsweep status: " << error.what() << '\n';
+    return kExitServiceUnavailable;
+  }
+}
+
+int cancel_job(const std::string& job, const ServiceOptions& options,
+               const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err) {
+  try {
+    ServiceClient client(domain_of(options));
+    client.cancel(job, milliseconds(options.timeout_s));
+    const bool cancelled = client.follow(
+        [&](const Progress& p) { return p.name == job && p.state == JobState::kCancelled; },
+        milliseconds(options.timeout_s), interrupted);
+    if (!cancelled) {
+      err << "crashsweep cancel: the coordinator did not confirm cancelling " << job
+          << " (is it running, and not finished?)\n";
+      return kExitServiceUnavailable;
+    }
+    out << "job " << job << " cancelled\n";
+    return kExitOk;
+  } catch (const std::invalid_argument& error) {
+    err << "crashsweep cancel: " << error.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const std::runtime_error& error) {
+    err << "crashsweep cancel: " << error.what() << '\n';
+    return kExitServiceUnavailable;
+  }
+}
+
+}  // namespace crashsweep::cli

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace crashsweep::cli {
+
+/// What `run`, `submit`, `status` and `cancel` share: where the services meet.
+struct ServiceOptions {
+  std::optional<long> domain;  ///< default: $CRASHSWEEP_DOMAIN, else 0 (run: one of its own)
+  double timeout_s = 30.0;     ///< how long to wait for a coordinator to answer
+  bool progress = false;       ///< draw a progress bar on stderr (a terminal)
+};
+
+struct RunOptions {
+  std::filesystem::path job_file;
+  unsigned workers = 0;  ///< 0: the number of cores
+  std::filesystem::path store = "crashsweep.db";
+  std::string format = "table";
+  bool colour = false;
+  ServiceOptions service;
+};
+
+/// `crashsweep run JOB.toml`: checks the job file (exit 2 before anything starts), starts a
+/// coordinator and the workers on loopback, submits the job, shows its progress, prints the
+/// result table and stops the children. 0 all ok, 1 some cases failed, 2 invalid job, 3 the
+/// services could not be started or did not answer.
+int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std::ostream& out,
+            std::ostream& err);
+
+/// `crashsweep submit JOB.toml [--wait]` to a running coordinator.
+int submit_job(const std::filesystem::path& job_file, bool wait, const ServiceOptions& options,
+               const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err);
+
+/// `crashsweep status [JOB] [--watch]`: the latest progress of every job (or one) the
+/// coordinator publishes; with --watch, follows the job until it ends.
+int job_status(const std::string& job, bool watch, const ServiceOptions& options,
+               const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err);
+
+/// `crashsweep cancel JOB`.
+int cancel_job(const std::string& job, const ServiceOptions& options,
+               const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err);
+
+}  // namespace crashsweep::cli

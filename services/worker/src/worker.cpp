@@ -1,0 +1,133 @@
+#include "worker.hpp"
+
+#include <chrono>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <crashsweep/service/host.hpp>
+#include <crashsweep/service/model_version.hpp>
+
+#include "case_runner.hpp"
+
+namespace crashsweep::worker {
+namespace {
+
+using transport::Channel;
+
+}  // namespace
+
+Worker::Worker(const WorkerOptions& options)
+    : participant_(options.domain),
+      status_topic_(participant_, Channel::kWorkerStatus),
+      assignment_topic_(participant_, Channel::kCaseAssignment),
+      result_topic_(participant_, Channel::kCaseResult),
+      status_writer_(participant_, status_topic_),
+      assignment_reader_(participant_, assignment_topic_),
+      result_writer_(participant_, result_topic_),
+      waitset_(participant_) {
+  info_.host = service::host_name();
+  info_.pid = static_cast<std::int32_t>(getpid());
+  info_.id = options.id.empty() ? fmt::format("{}:{}", info_.host, info_.pid) : options.id;
+  info_.slots = options.slots;
+  info_.free_slots = options.slots;
+  info_.model_version = service::model_version();
+  waitset_.attach(assignment_reader_, 1);
+  for (unsigned i = 0; i < options.slots; ++i) slots_.emplace_back([this] { serve_slot(); });
+  const std::lock_guard lock(mutex_);
+  announce();
+}
+
+Worker::~Worker() {
+  {
+    const std::lock_guard lock(mutex_);
+    stopping_ = true;
+    queue_.clear();
+  }
+  work_ready_.notify_all();
+  for (auto& slot : slots_) slot.join();
+}
+
+void Worker::announce() {
+  // with mutex_ held: the free slots are those neither running nor spoken for by the queue
+  const auto busy = static_cast<std::uint32_t>(running_ + queue_.size());
+  info_.free_slots = busy >= info_.slots ? 0 : info_.slots - busy;
+  service::write(status_writer_, info_);
+}
+
+void Worker::run(const std::atomic<bool>& stop) {
+  spdlog::info("worker {} serving with {} slot(s), model {}", info_.id, info_.slots,
+               info_.model_version);
+  while (!stop.load()) {
+    // the timeout only bounds how long a stop request waits
+    if (!waitset_.wait(DDS_MSECS(200)).empty()) take_assignments();
+  }
+  spdlog::info("worker {} stopping after {} case(s)", info_.id, info_.completed);
+}
+
+void Worker::take_assignments() {
+  std::vector<service::Assignment> mine;
+  assignment_reader_.take([&](const void* sample) {
+    service::Assignment assignment = service::assignment_from(sample);
+    // every worker sees every assignment; only those named for this one are its to run
+    if (assignment.worker == info_.id) mine.push_back(std::move(assignment));
+  });
+  if (mine.empty()) return;
+  {
+    const std::lock_guard lock(mutex_);
+    for (auto& assignment : mine) {
+      // a newer attempt of a queued case (a restarted coordinator) replaces the older one
+      std::erase_if(queue_, [&](const service::Assignment& queued) {
+        return queued.job == assignment.job && queued.case_index == assignment.case_index;
+      });
+      queue_.push_back(std::move(assignment));
+    }
+    announce();
+  }
+  work_ready_.notify_all();
+}
+
+void Worker::serve_slot() {
+  for (;;) {
+    service::Assignment assignment;
+    {
+      std::unique_lock lock(mutex_);
+      work_ready_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;
+      assignment = std::move(queue_.front());
+      queue_.pop_front();
+      ++running_;
+    }
+    const auto wall_start = std::chrono::steady_clock::now();
+    const CaseRun run = run_case(assignment.scenario, assignment.parameters);
+    service::Result result;
+    result.job = assignment.job;
+    result.case_index = assignment.case_index;
+    result.worker = info_.id;
+    result.attempt = assignment.attempt;
+    result.status = run.status;
+    result.message = run.message;
+    result.cpu_s = run.cpu_s;
+    result.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    result.metrics = run.metrics;
+    result.result_json = run.result_json;
+    if (run.status != "ok")
+      spdlog::warn("worker {}: {} case {} (attempt {}) {}: {}", info_.id, assignment.job,
+                   assignment.case_index, assignment.attempt, run.status, run.message);
+    const std::lock_guard lock(mutex_);
+    --running_;
+    ++info_.completed;
+    try {
+      service::write(result_writer_, result);
+      announce();
+    } catch (const transport::TransportError& error) {
+      // the coordinator's lease re-assigns what could not be reported
+      spdlog::error("worker {}: cannot report {} case {}: {}", info_.id, result.job,
+                    result.case_index, error.what());
+    }
+  }
+}
+
+}  // namespace crashsweep::worker
