@@ -9,3 +9,4 @@ build/release/tests/bench/crashsweep_criteria_bench --benchmark_repetitions=5 --
 build/release/tests/bench/crashsweep_body_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 build/release/tests/bench/crashsweep_crash_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 build/release/tests/bench/crashsweep_ride_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+CYCLONEDDS_URI="file://$PWD/deploy/cyclonedds/loopback.xml" build/release/tests/bench/crashsweep_service_bench

@@ -51,6 +51,21 @@ gtest_discover_tests(crashsweep_transport_tests TEST_PREFIX "dds."
   PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60
   ENVIRONMENT "CYCLONEDDS_URI=${CRASHSWEEP_DDS_CONFIG};CRASHSWEEP_TEST_DOMAIN=42")
 
+# the service: coordinator, workers and cli as processes; each test its own domain from 60 up
+add_executable(crashsweep_service_tests integration/service_test.cpp)
+target_include_directories(crashsweep_service_tests PRIVATE support)
+target_compile_definitions(crashsweep_service_tests PRIVATE
+  CRASHSWEEP_BINARY="$<TARGET_FILE:crashsweep>"
+  CRASHSWEEP_COORDINATOR="$<TARGET_FILE:crashsweep-coordinator>"
+  CRASHSWEEP_WORKER="$<TARGET_FILE:crashsweep-worker>"
+  CRASHSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(crashsweep_service_tests PRIVATE crashsweep_store fmt::fmt nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(crashsweep_service_tests crashsweep crashsweep-coordinator crashsweep-worker)
+crashsweep_apply_warnings(crashsweep_service_tests)
+gtest_discover_tests(crashsweep_service_tests TEST_PREFIX "service."
+  PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60
+  ENVIRONMENT "CYCLONEDDS_URI=${CRASHSWEEP_DDS_CONFIG};CRASHSWEEP_TEST_DOMAIN=60")
+
 if(CRASHSWEEP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,166 @@
+// The service against itself and against in-process runs, measured in one run (ratios, no
+// absolute claims): two workers against one on 20 real crash cases, the coordination overhead
+// against the same cases run in this process one after another, and 10,000 cheap head-drop
+// cases through coordinator and store (cases per second, the coordinator's peak memory).
+// `--quick` runs the same on a handful of cases, to check the benchmark itself.
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include <crashsweep/store/store.hpp>
+#include <crashsweep/study/job_file.hpp>
+
+#include "case_runner.hpp"
+#include "process.hpp"
+#include "service_process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using crashsweep::testing::ServiceProcess;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// the peak resident memory of a process, MiB (VmHWM)
+double peak_memory_mib(pid_t pid) {
+  std::ifstream status(fmt::format("/proc/{}/status", pid));
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.starts_with("VmHWM:")) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return 0.0;
+}
+
+struct ServiceRun {
+  double wall_s = 0.0;
+  double cases_cpu_s = 0.0;  // what the workers report the cases themselves took
+  double coordinator_peak_mib = 0.0;
+};
+
+// a coordinator and `workers` workers on a fresh store; the job submitted and followed to its end
+ServiceRun through_service(const fs::path& job, unsigned workers, const fs::path& scratch,
+                           int domain) {
+  const fs::path store = scratch / fmt::format("store-{}.db", domain);
+  const fs::path log = scratch / "services.log";
+  fs::remove(store);
+  const std::string domain_text = std::to_string(domain);
+  ServiceProcess coordinator(
+      {CRASHSWEEP_COORDINATOR, "--store", store.string(), "--domain", domain_text}, log);
+  std::vector<std::unique_ptr<ServiceProcess>> pool;
+  for (unsigned i = 0; i < workers; ++i)
+    pool.push_back(std::make_unique<ServiceProcess>(
+        std::vector<std::string>{CRASHSWEEP_WORKER, "--slots", "1", "--domain", domain_text}, log));
+  const auto start = Clock::now();
+  const auto submit = crashsweep::testing::run_process(
+      {CRASHSWEEP_BINARY, "submit", job.string(), "--wait", "--domain", domain_text}, scratch);
+  ServiceRun run;
+  run.wall_s = seconds_since(start);
+  run.coordinator_peak_mib = peak_memory_mib(coordinator.pid());
+  if (submit.exit_code != 0)
+    throw std::runtime_error(
+        fmt::format("submit --wait exited {}: {}", submit.exit_code, submit.err));
+  const crashsweep::store::Store results(store);
+  for (const auto& row : results.rows(results.jobs().back().id)) run.cases_cpu_s += row.cpu_s;
+  return run;
+}
+
+// the same cases in this process, one after another, on the workers' own runner
+double in_process(const fs::path& job_file) {
+  const crashsweep::study::Job job = crashsweep::study::load_job(job_file);
+  const auto start = Clock::now();
+  for (const auto& parameters : job.cases) {
+    const auto run = crashsweep::worker::run_case(job.scenario, parameters);
+    if (run.status != "ok") throw std::runtime_error("in-process case failed: " + run.message);
+  }
+  return seconds_since(start);
+}
+
+fs::path write_job(const fs::path& dir, const std::string& name, const std::string& text) {
+  const fs::path path = dir / (name + ".toml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const int base_domain = std::getenv("CRASHSWEEP_BENCH_DOMAIN") != nullptr
+                              ? std::atoi(std::getenv("CRASHSWEEP_BENCH_DOMAIN"))
+                              : 200;
+  const fs::path scratch = fs::temp_directory_path() / fmt::format("crashsweep-bench-{}", getpid());
+  fs::create_directories(scratch);
+  try {
+    // real crash cases: the motorcycle at five speeds into the van at four
+    const fs::path crashes = write_job(
+        scratch, "crashes",
+        quick ? "name = \"crashes\"\nscenario = \"ptw-frontal\"\n[defaults]\nduration_s = 0.3\n"
+                "[sweep]\nptw_kph = [30, 50]\nvehicle_kph = [0, 30]\n"
+              : "name = \"crashes\"\nscenario = \"ptw-frontal\"\n[sweep]\n"
+                "ptw_kph = [30, 40, 50, 60, 70]\nvehicle_kph = [0, 20, 30, 50]\n");
+    const std::size_t crash_cases = quick ? 4 : 20;
+    const double local_s = in_process(crashes);
+    const ServiceRun one = through_service(crashes, 1, scratch, base_domain);
+    const ServiceRun two = through_service(crashes, 2, scratch, base_domain + 1);
+    std::cout << fmt::format("crash sweep, {} cases of ptw-frontal (default 5 s limit{})\n",
+                             crash_cases, quick ? ", quick: 0.3 s" : "");
+    std::cout << fmt::format("  in this process, one after another  {:8.2f} s\n", local_s);
+    std::cout << fmt::format("  service, 1 worker                   {:8.2f} s\n", one.wall_s);
+    std::cout << fmt::format("  service, 2 workers                  {:8.2f} s\n", two.wall_s);
+    std::cout << fmt::format("  speed-up 2 workers / 1              {:8.2f}\n",
+                             one.wall_s / two.wall_s);
+    std::cout << fmt::format(
+        "  service (1 worker) against in-process {:7.1f} % ({:.1f} ms per case, startup "
+        "included)\n",
+        100.0 * (one.wall_s - local_s) / local_s,
+        1e3 * (one.wall_s - local_s) / static_cast<double>(crash_cases));
+    // the cases' CPU time varies by several per cent between runs on a shared machine; what the
+    // service adds is the wall time the cases themselves did not use
+    std::cout << fmt::format(
+        "  coordination: wall - cases' CPU     {:8.1f} ms per case ({:.1f} % of the wall time)\n",
+        1e3 * (one.wall_s - one.cases_cpu_s) / static_cast<double>(crash_cases),
+        100.0 * (one.wall_s - one.cases_cpu_s) / one.wall_s);
+
+    // many cheap cases: the coordinator and the store are what is measured
+    const std::size_t speeds = quick ? 50 : 2500;
+    std::string list;
+    for (std::size_t i = 0; i < speeds; ++i)
+      list += fmt::format("{}{:.4f}", i == 0 ? "" : ", ",
+                          1.0 + 4.0 * static_cast<double>(i) / static_cast<double>(speeds));
+    const fs::path drops = write_job(
+        scratch, "drops",
+        fmt::format("name = \"drops\"\nscenario = \"head-drop\"\n[sweep]\nimpact_speed_mps = [{}]\n"
+                    "orientation = [\"frontal\", \"lateral\", \"occipital\", \"crown\"]\n",
+                    list));
+    const std::size_t drop_cases = 4 * speeds;
+    const double drops_local_s = in_process(drops);
+    const ServiceRun many = through_service(drops, 2, scratch, base_domain + 2);
+    std::cout << fmt::format("head-drop sweep, {} cases\n", drop_cases);
+    std::cout << fmt::format("  in this process, one after another  {:8.2f} s ({:.0f} cases/s)\n",
+                             drops_local_s, static_cast<double>(drop_cases) / drops_local_s);
+    std::cout << fmt::format("  service, 2 workers                  {:8.2f} s ({:.0f} cases/s)\n",
+                             many.wall_s, static_cast<double>(drop_cases) / many.wall_s);
+    std::cout << fmt::format(
+        "  coordination: wall - cases' CPU / 2 {:8.2f} ms per case\n",
+        1e3 * (many.wall_s - many.cases_cpu_s / 2.0) / static_cast<double>(drop_cases));
+    std::cout << fmt::format("  coordinator peak memory             {:8.1f} MiB\n",
+                             many.coordinator_peak_mib);
+  } catch (const std::exception& error) {
+    std::cerr << "service bench: " << error.what() << '\n';
+    fs::remove_all(scratch);
+    return 1;
+  }
+  fs::remove_all(scratch);
+  return 0;
+}

@@ -1,0 +1,410 @@
+// The distributed service with real processes on loopback, each test on a DDS domain of its own:
+// crashsweep run end to end, refusals, a diverging case, and the faults of issue 5 (a worker
+// killed or frozen mid-case, the coordinator killed and restarted, workers before the
+// coordinator, a worker joining mid-job). Each fault test prints what it measured.
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <crashsweep/store/store.hpp>
+
+#include "process.hpp"
+#include "service_process.hpp"
+#include "temp_dir.hpp"
+
+namespace crashsweep {
+namespace {
+
+using testing::run_process;
+using testing::ServiceProcess;
+using testing::TempDir;
+using Clock = std::chrono::steady_clock;
+
+// each test its own domain: ctest runs them side by side
+std::string domain(int offset) {
+  const char* base = std::getenv("CRASHSWEEP_TEST_DOMAIN");
+  return std::to_string((base != nullptr ? std::atoi(base) : 60) + offset);
+}
+
+std::string host_name() {
+  char name[256] = {};
+  gethostname(name, sizeof(name) - 1);
+  return name[0] != '\0' ? name : "localhost";
+}
+
+std::string worker_id(const ServiceProcess& worker) {
+  return fmt::format("{}:{}", host_name(), worker.pid());
+}
+
+// drops of about 0.3 s of CPU each (a microsecond step), so faults land mid-case
+std::string slow_job(const std::string& name, int cases) {
+  std::string speeds;
+  for (int i = 0; i < cases; ++i)
+    speeds += fmt::format("{}{:.2f}", i == 0 ? "" : ", ", 2.0 + 0.1 * i);
+  return fmt::format(
+      "name = \"{}\"\nscenario = \"head-drop\"\n[defaults]\nduration_s = 0.4\nstep_s = 1e-6\n"
+      "[sweep]\nimpact_speed_mps = [{}]\n",
+      name, speeds);
+}
+
+// the store as the coordinator keeps it, read beside it (WAL: readers do not block the writer)
+std::vector<store::CaseRow> rows_of(const std::filesystem::path& path, const std::string& job) {
+  if (!std::filesystem::exists(path)) return {};
+  const store::Store store(path);
+  const auto summary = store.job(job);
+  if (!summary) return {};
+  return store.rows(summary->id);
+}
+
+// waits (polling the store every 20 ms) until `done` holds; false after `timeout`
+bool wait_for(const std::function<bool()>& done, std::chrono::seconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return done();
+}
+
+bool all_finished(const std::vector<store::CaseRow>& rows, std::size_t cases) {
+  if (rows.size() != cases) return false;
+  for (const auto& row : rows) {
+    if (row.status == "pending" || row.status == "running") return false;
+  }
+  return true;
+}
+
+// what a fault test reports: cases submitted / completed / failed / lost / handed out again (those
+// may have run twice: a killed worker's case perhaps, a frozen one's surely)
+struct Tally {
+  std::size_t submitted = 0;
+  std::size_t completed = 0;
+  std::size_t failed = 0;
+  std::size_t lost = 0;
+  std::size_t reassigned = 0;
+};
+
+Tally tally(const std::vector<store::CaseRow>& rows, std::size_t submitted) {
+  Tally t;
+  t.submitted = submitted;
+  for (const auto& row : rows) {
+    if (row.status == "ok")
+      ++t.completed;
+    else if (row.status == "pending" || row.status == "running")
+      ++t.lost;
+    else
+      ++t.failed;
+    if (row.attempt > 1) ++t.reassigned;
+  }
+  t.lost += submitted - rows.size();
+  return t;
+}
+
+void report(const char* test, const Tally& t, std::optional<double> handover_s = std::nullopt) {
+  std::string line = fmt::format(
+      "[{}] submitted {} / completed {} / failed {} / lost {} / handed out again (at most run "
+      "twice) {}",
+      test, t.submitted, t.completed, t.failed, t.lost, t.reassigned);
+  if (handover_s)
+    line += fmt::format("; worker's death to its case running elsewhere {:.2f} s", *handover_s);
+  std::cout << line << '\n';
+  ::testing::Test::RecordProperty("tally", line);
+}
+
+struct Pool {
+  std::filesystem::path store;
+  std::filesystem::path log;
+  std::string domain;
+  [[nodiscard]] std::vector<std::string> coordinator(const char* lease_s = "30") const {
+    return {CRASHSWEEP_COORDINATOR,
+            "--store",
+            store.string(),
+            "--domain",
+            domain,
+            "--lease-s",
+            lease_s};
+  }
+  [[nodiscard]] std::vector<std::string> worker() const {
+    return {CRASHSWEEP_WORKER, "--slots", "1", "--domain", domain};
+  }
+  [[nodiscard]] std::vector<std::string> submit(const std::filesystem::path& job) const {
+    return {CRASHSWEEP_BINARY, "submit", job.string(), "--domain", domain};
+  }
+};
+
+Pool pool_in(const TempDir& dir, int offset) {
+  return {dir.path() / "store.db", dir.path() / "services.log", domain(offset)};
+}
+
+TEST(Service, RunSmokeJobPrintsTableAndRerunReusesEveryCase) {
+  const TempDir dir;
+  const auto store = dir.path() / "store.db";
+  const std::string job = std::string(CRASHSWEEP_SOURCE_DIR) + "/jobs/smoke.toml";
+  const auto first = run_process({CRASHSWEEP_BINARY, "run", job, "--workers", "2", "--store",
+                                  store.string(), "--domain", domain(0)},
+                                 dir.path());
+  ASSERT_EQ(first.exit_code, 0) << first.err << testing::read_text(store.string() + ".log");
+  EXPECT_NE(first.out.find("hic15_main"), std::string::npos) << first.out;
+
+  const auto csv = run_process(
+      {CRASHSWEEP_BINARY, "query", "--store", store.string(), "--format", "csv"}, dir.path());
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  const std::string header = csv.out.substr(0, csv.out.find('\n'));
+  EXPECT_EQ(header,
+            "job,case_index,status,impact_speed_mps,orientation,hic15_main,hic36_main,peak_g_main,"
+            "hic15_floor,hic36_floor,peak_g_floor");
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 5) << csv.out;
+  EXPECT_EQ(csv.out.find(",ok,2,frontal,") != std::string::npos, true) << csv.out;
+
+  // the same job again: every case comes from the store, none is computed
+  const auto again = run_process({CRASHSWEEP_BINARY, "run", job, "--workers", "1", "--store",
+                                  store.string(), "--domain", domain(0), "--format", "json"},
+                                 dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("all of them already in the store"), std::string::npos) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out).size(), 4U);
+  for (const auto& row : rows_of(store, "smoke")) EXPECT_EQ(row.attempt, 1) << row.case_index;
+
+  // the pivot of the issue's example shape, on this job's own parameters
+  const auto pivot =
+      run_process({CRASHSWEEP_BINARY, "query", "--store", store.string(), "--pivot",
+                   "impact_speed_mps,orientation", "--metric", "peak_g_main", "--format", "json"},
+                  dir.path());
+  ASSERT_EQ(pivot.exit_code, 0) << pivot.err;
+  EXPECT_EQ(nlohmann::json::parse(pivot.out)["table"].size(), 2U);
+}
+
+TEST(Service, BadJobFileExits2NamingFileLineAndKeyAndWritesNothing) {
+  const TempDir dir;
+  const auto store = dir.path() / "store.db";
+  const auto job = dir.write("bad.toml",
+                             "name = \"bad\"\nscenario = \"head-drop\"\n[sweep]\n"
+                             "impact_speed_mps = [2.0, 99.0]\n");
+  const auto run = run_process(
+      {CRASHSWEEP_BINARY, "run", job.string(), "--store", store.string(), "--domain", domain(1)},
+      dir.path());
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("bad.toml:4"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("impact_speed_mps"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(store));
+  EXPECT_FALSE(std::filesystem::exists(store.string() + ".log"));
+}
+
+TEST(Service, DivergingCaseIsStoredAsFailedAndTheRestRuns) {
+  const TempDir dir;
+  const auto store = dir.path() / "store.db";
+  // a joint damping of 50 N m s/rad is explicit-unstable on the hands at 0.1 ms: a real divergence
+  const auto job = dir.write("diverge.toml",
+                             "name = \"diverge\"\nscenario = \"pedestrian\"\n[defaults]\n"
+                             "duration_s = 0.3\n[sweep]\njoint_damping = [0.2, 50.0]\n");
+  const auto run = run_process({CRASHSWEEP_BINARY, "run", job.string(), "--workers", "2", "--store",
+                                store.string(), "--domain", domain(2)},
+                               dir.path());
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  const auto rows = rows_of(store, "diverge");
+  ASSERT_EQ(rows.size(), 2U);
+  EXPECT_EQ(rows[0].status, "ok") << rows[0].message;
+  EXPECT_EQ(rows[1].status, "diverged");
+  EXPECT_NE(rows[1].message.find("penetrates"), std::string::npos) << rows[1].message;
+}
+
+TEST(Service, WorkerKilledMidCaseLosesNoCase) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 3);
+  const int cases = 8;
+  const auto job = dir.write("kill.toml", slow_job("kill", cases));
+  ServiceProcess coordinator(pool.coordinator(), pool.log);
+  ServiceProcess victim(pool.worker(), pool.log);
+  ServiceProcess survivor(pool.worker(), pool.log);
+  ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
+
+  // kill the first worker while the store says it is running a case
+  const std::string victim_id = worker_id(victim);
+  std::optional<std::int64_t> killed_case;
+  ASSERT_TRUE(wait_for(
+      [&] {
+        for (const auto& row : rows_of(pool.store, "kill")) {
+          if (row.status == "running" && row.worker == victim_id) killed_case = row.case_index;
+        }
+        return killed_case.has_value();
+      },
+      std::chrono::seconds(60)));
+  victim.kill_now();
+  const auto killed_at = Clock::now();
+  ASSERT_TRUE(wait_for(
+      [&] {
+        const auto rows = rows_of(pool.store, "kill");
+        return rows[static_cast<std::size_t>(*killed_case)].worker == worker_id(survivor);
+      },
+      std::chrono::seconds(60)));
+  const double handover_s = std::chrono::duration<double>(Clock::now() - killed_at).count();
+  ASSERT_TRUE(wait_for([&] { return all_finished(rows_of(pool.store, "kill"), cases); },
+                       std::chrono::seconds(120)))
+      << testing::read_text(pool.log);
+
+  const auto rows = rows_of(pool.store, "kill");
+  const Tally t = tally(rows, cases);
+  report("SIGKILL", t, handover_s);
+  EXPECT_EQ(t.completed, static_cast<std::size_t>(cases));
+  EXPECT_EQ(t.lost, 0U);
+  EXPECT_GE(t.reassigned, 1U);  // the killed case ran again
+  EXPECT_EQ(rows[static_cast<std::size_t>(*killed_case)].worker, worker_id(survivor));
+}
+
+TEST(Service, WorkerFrozenPastItsLivelinessIsReplacedAndItsLateResultIgnored) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 4);
+  const int cases = 6;
+  const auto job = dir.write("freeze.toml", slow_job("freeze", cases));
+  ServiceProcess coordinator(pool.coordinator(), pool.log);
+  ServiceProcess frozen(pool.worker(), pool.log);
+  ServiceProcess other(pool.worker(), pool.log);
+  ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
+
+  const std::string frozen_id = worker_id(frozen);
+  std::optional<std::int64_t> frozen_case;
+  ASSERT_TRUE(wait_for(
+      [&] {
+        for (const auto& row : rows_of(pool.store, "freeze")) {
+          if (row.status == "running" && row.worker == frozen_id) frozen_case = row.case_index;
+        }
+        return frozen_case.has_value();
+      },
+      std::chrono::seconds(60)));
+  frozen.signal(SIGSTOP);
+  const auto frozen_at = Clock::now();
+  ASSERT_TRUE(wait_for(
+      [&] {
+        const auto rows = rows_of(pool.store, "freeze");
+        return rows[static_cast<std::size_t>(*frozen_case)].worker == worker_id(other);
+      },
+      std::chrono::seconds(60)));
+  const double handover_s = std::chrono::duration<double>(Clock::now() - frozen_at).count();
+  // thawed, it finishes the case it had and reports it: too late, the attempt is superseded
+  frozen.signal(SIGCONT);
+  ASSERT_TRUE(wait_for([&] { return all_finished(rows_of(pool.store, "freeze"), cases); },
+                       std::chrono::seconds(120)))
+      << testing::read_text(pool.log);
+  const auto rows = rows_of(pool.store, "freeze");
+  const Tally t = tally(rows, cases);
+  report("SIGSTOP", t, handover_s);
+  EXPECT_EQ(t.completed, static_cast<std::size_t>(cases));
+  EXPECT_EQ(t.lost, 0U);
+  EXPECT_EQ(rows[static_cast<std::size_t>(*frozen_case)].worker, worker_id(other));
+  EXPECT_GE(rows[static_cast<std::size_t>(*frozen_case)].attempt, 2);
+  // the thawed worker's result arrives and is set aside
+  EXPECT_TRUE(
+      wait_for([&] { return testing::read_text(pool.log).find("ignored") != std::string::npos; },
+               std::chrono::seconds(30)))
+      << testing::read_text(pool.log);
+}
+
+TEST(Service, CoordinatorRestartedOnTheSameStoreResumesTheJob) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 5);
+  const int cases = 8;
+  const auto job = dir.write("restart.toml", slow_job("restart", cases));
+  // the workers come first and wait for a coordinator
+  ServiceProcess first_worker(pool.worker(), pool.log);
+  ServiceProcess second_worker(pool.worker(), pool.log);
+  std::optional<ServiceProcess> coordinator;
+  coordinator.emplace(pool.coordinator(), pool.log);
+  ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
+  ASSERT_TRUE(wait_for(
+      [&] {
+        std::size_t finished = 0;
+        for (const auto& row : rows_of(pool.store, "restart"))
+          finished += row.status == "ok" ? 1U : 0U;
+        return finished >= 2;
+      },
+      std::chrono::seconds(60)));
+  coordinator->kill_now();
+  coordinator.reset();
+  coordinator.emplace(pool.coordinator(), pool.log);
+  ASSERT_TRUE(wait_for([&] { return all_finished(rows_of(pool.store, "restart"), cases); },
+                       std::chrono::seconds(120)))
+      << testing::read_text(pool.log);
+  const auto rows = rows_of(pool.store, "restart");
+  const Tally t = tally(rows, cases);
+  report("coordinator restart", t);
+  EXPECT_EQ(t.completed, static_cast<std::size_t>(cases));
+  EXPECT_EQ(t.lost, 0U);
+  EXPECT_NE(testing::read_text(pool.log).find("resuming job restart"), std::string::npos);
+  // `status` on the new coordinator reports the job as completed
+  const auto status =
+      run_process({CRASHSWEEP_BINARY, "status", "restart", "--domain", pool.domain}, dir.path());
+  EXPECT_EQ(status.exit_code, 0) << status.err;
+  EXPECT_NE(status.out.find("completed"), std::string::npos) << status.out;
+}
+
+TEST(Service, WorkerJoiningMidJobTakesWork) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 6);
+  const int cases = 8;
+  const auto job = dir.write("join.toml", slow_job("join", cases));
+  ServiceProcess coordinator(pool.coordinator(), pool.log);
+  ServiceProcess early(pool.worker(), pool.log);
+  ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
+  ASSERT_TRUE(wait_for(
+      [&] {
+        for (const auto& row : rows_of(pool.store, "join")) {
+          if (row.status == "ok") return true;
+        }
+        return false;
+      },
+      std::chrono::seconds(60)));
+  ServiceProcess late(pool.worker(), pool.log);
+  // `submit --wait` of the same job follows it to its end (it is the same job: not run twice)
+  const auto wait = run_process(
+      {CRASHSWEEP_BINARY, "submit", job.string(), "--wait", "--domain", pool.domain}, dir.path());
+  EXPECT_EQ(wait.exit_code, 0) << wait.err;
+  const auto rows = rows_of(pool.store, "join");
+  const Tally t = tally(rows, cases);
+  report("worker joining", t);
+  EXPECT_EQ(t.completed, static_cast<std::size_t>(cases));
+  std::size_t by_late = 0;
+  for (const auto& row : rows) by_late += row.worker == worker_id(late) ? 1U : 0U;
+  EXPECT_GE(by_late, 1U) << testing::read_text(pool.log);
+  EXPECT_EQ(t.reassigned, 0U);
+}
+
+TEST(Service, CancelStopsAJobAndStatusSaysSo) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 7);
+  const auto job = dir.write("cancel.toml", slow_job("cancel", 8));
+  ServiceProcess coordinator(pool.coordinator(), pool.log);
+  ServiceProcess worker(pool.worker(), pool.log);
+  ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
+  const auto cancel =
+      run_process({CRASHSWEEP_BINARY, "cancel", "cancel", "--domain", pool.domain}, dir.path());
+  EXPECT_EQ(cancel.exit_code, 0) << cancel.err << testing::read_text(pool.log);
+  const auto status =
+      run_process({CRASHSWEEP_BINARY, "status", "--domain", pool.domain}, dir.path());
+  EXPECT_EQ(status.exit_code, 0) << status.err;
+  EXPECT_NE(status.out.find("cancelled"), std::string::npos) << status.out;
+  const store::Store store(pool.store);
+  EXPECT_EQ(store.job("cancel")->state, "cancelled");
+}
+
+TEST(Service, NoCoordinatorIsExit3) {
+  const TempDir dir;
+  const auto job = dir.write("alone.toml", slow_job("alone", 2));
+  const auto submit = run_process(
+      {CRASHSWEEP_BINARY, "submit", job.string(), "--domain", domain(8), "--timeout-s", "1"},
+      dir.path());
+  EXPECT_EQ(submit.exit_code, 3) << submit.err;
+  EXPECT_NE(submit.err.find("no coordinator"), std::string::npos) << submit.err;
+}
+
+}  // namespace
+}  // namespace crashsweep
