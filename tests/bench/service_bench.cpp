@@ -110,12 +110,18 @@ int main(int argc, char** argv) {
               : "name = \"crashes\"\nscenario = \"ptw-frontal\"\n[sweep]\n"
                 "ptw_kph = [30, 40, 50, 60, 70]\nvehicle_kph = [0, 20, 30, 50]\n");
     const std::size_t crash_cases = quick ? 4 : 20;
-    const double local_s = in_process(crashes);
+    // in-process before and after the service runs: the machine's drift shows between the two
+    const double local_before_s = in_process(crashes);
     const ServiceRun one = through_service(crashes, 1, scratch, base_domain);
     const ServiceRun two = through_service(crashes, 2, scratch, base_domain + 1);
+    const double local_after_s = in_process(crashes);
+    const double local_s = 0.5 * (local_before_s + local_after_s);
     std::cout << fmt::format("crash sweep, {} cases of ptw-frontal (default 5 s limit{})\n",
                              crash_cases, quick ? ", quick: 0.3 s" : "");
-    std::cout << fmt::format("  in this process, one after another  {:8.2f} s\n", local_s);
+    std::cout << fmt::format(
+        "  in this process, one after another  {:8.2f} s (before {:.2f} s, after {:.2f} s)\n",
+        local_s, local_before_s, local_after_s);
+    std::cout << fmt::format("  the cases' CPU in the 1 worker      {:8.2f} s\n", one.cases_cpu_s);
     std::cout << fmt::format("  service, 1 worker                   {:8.2f} s\n", one.wall_s);
     std::cout << fmt::format("  service, 2 workers                  {:8.2f} s\n", two.wall_s);
     std::cout << fmt::format("  speed-up 2 workers / 1              {:8.2f}\n",
