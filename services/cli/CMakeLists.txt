@@ -10,6 +10,9 @@ target_link_libraries(crashsweep_cli_commands
 # it knows where the build puts them and carries the loopback configuration built in
 file(READ ${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml CRASHSWEEP_LOOPBACK_XML)
 configure_file(src/loopback_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/loopback_config.hpp @ONLY)
+# `crashsweep run` without a job file runs the main job, built in from jobs/
+file(READ ${PROJECT_SOURCE_DIR}/jobs/thesis-table-7-1.toml CRASHSWEEP_DEFAULT_JOB_TOML)
+configure_file(src/default_job.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_job.hpp @ONLY)
 add_library(crashsweep_service_commands STATIC src/service_commands.cpp src/service_client.cpp
   src/local_pool.cpp src/query_command.cpp)
 target_include_directories(crashsweep_service_commands PUBLIC src PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -87,7 +87,7 @@ double in_process(const fs::path& job_file) {
 }
 
 fs::path write_job(const fs::path& dir, const std::string& name, const std::string& text) {
-  const fs::path path = dir / (name + ".toml");
+  fs::path path = dir / (name + ".toml");
   std::ofstream(path) << text;
   return path;
 }
@@ -96,9 +96,9 @@ fs::path write_job(const fs::path& dir, const std::string& name, const std::stri
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  const int base_domain = std::getenv("CRASHSWEEP_BENCH_DOMAIN") != nullptr
-                              ? std::atoi(std::getenv("CRASHSWEEP_BENCH_DOMAIN"))
-                              : 200;
+  const char* domain_text = std::getenv("CRASHSWEEP_BENCH_DOMAIN");
+  const int base_domain =
+      domain_text != nullptr ? static_cast<int>(std::strtol(domain_text, nullptr, 10)) : 200;
   const fs::path scratch = fs::temp_directory_path() / fmt::format("crashsweep-bench-{}", getpid());
   fs::create_directories(scratch);
   try {

@@ -33,7 +33,7 @@ using Clock = std::chrono::steady_clock;
 // each test its own domain: ctest runs them side by side
 std::string domain(int offset) {
   const char* base = std::getenv("CRASHSWEEP_TEST_DOMAIN");
-  return std::to_string((base != nullptr ? std::atoi(base) : 60) + offset);
+  return std::to_string((base != nullptr ? std::strtol(base, nullptr, 10) : 60L) + offset);
 }
 
 std::string host_name() {

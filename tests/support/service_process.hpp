@@ -18,6 +18,7 @@ class ServiceProcess {
   ServiceProcess(const std::vector<std::string>& arguments, const std::filesystem::path& log) {
     std::vector<std::string> copy = arguments;
     std::vector<char*> argv;
+    argv.reserve(copy.size() + 1);
     for (auto& argument : copy) argv.push_back(argument.data());
     argv.push_back(nullptr);
     pid_ = fork();

@@ -143,8 +143,8 @@ void write(const transport::Writer& writer, const Assignment& assignment) {
   for (const auto& [name, value] : assignment.parameters) {
     crashsweep_CaseParameter parameter{};
     parameter.name = text(name);
-    static const std::string kNoText;
-    parameter.text_value = text(kNoText);
+    static const std::string no_text;
+    parameter.text_value = text(no_text);
     if (const auto* number = std::get_if<double>(&value)) {
       parameter.kind = crashsweep_PARAM_NUMBER;
       parameter.number_value = *number;

@@ -419,6 +419,13 @@ std::vector<CaseRow> Store::rows(std::int64_t job_id) const {
   return rows;
 }
 
+void Store::reopen(std::int64_t job_id) {
+  Statement update(db_, "UPDATE jobs SET state = 'running' WHERE id = ? AND state = 'cancelled'");
+  update.bind(1, job_id);
+  update.step();
+  refresh_state(job_id);
+}
+
 void Store::cancel(std::int64_t job_id) {
   Statement update(db_, "UPDATE jobs SET state = 'cancelled' WHERE id = ? AND state = 'running'");
   update.bind(1, job_id);

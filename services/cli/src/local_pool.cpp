@@ -33,7 +33,7 @@ std::filesystem::path service_program(const std::string& name) {
   const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
   if (!error && std::filesystem::exists(self.parent_path() / name))
     return self.parent_path() / name;
-  const std::filesystem::path built =
+  std::filesystem::path built =
       name == "crashsweep-coordinator" ? CRASHSWEEP_COORDINATOR_BINARY : CRASHSWEEP_WORKER_BINARY;
   if (std::filesystem::exists(built)) return built;
   throw std::runtime_error(
@@ -62,6 +62,7 @@ pid_t LocalPool::start(const std::filesystem::path& program,
   std::vector<std::string> argv_text{program.string()};
   argv_text.insert(argv_text.end(), arguments.begin(), arguments.end());
   std::vector<char*> argv;
+  argv.reserve(argv_text.size() + 1);
   for (auto& argument : argv_text) argv.push_back(argument.data());
   argv.push_back(nullptr);
   const pid_t parent = getpid();

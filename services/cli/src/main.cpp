@@ -127,13 +127,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"table", "json"}))
       ->capture_default_str();
 
-  // crashsweep run JOB.toml
+  // crashsweep run [JOB.toml]
   RunOptions run_options;
   CLI::App* run_command = app.add_subcommand(
       "run",
       "Run a sweep job on this machine: a coordinator and workers as child processes over DDS on "
       "loopback; prints the result table");
-  run_command->add_option("job", run_options.job_file, "job file (TOML, DESIGN 3.2)")->required();
+  run_command->add_option("job", run_options.job_file,
+                          "job file (TOML, DESIGN 3.2); default: jobs/thesis-table-7-1.toml, "
+                          "built in");
   run_command
       ->add_option("--workers", run_options.workers,
                    "worker processes (default: the number of cores)")

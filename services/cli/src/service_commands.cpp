@@ -13,6 +13,7 @@
 #include <crashsweep/store/store.hpp>
 #include <crashsweep/study/job_file.hpp>
 
+#include "default_job.hpp"
 #include "exit_code.hpp"
 #include "local_pool.hpp"
 #include "query_command.hpp"
@@ -91,7 +92,8 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
   study::Job job;
   dds_domainid_t domain = 0;
   try {
-    job = study::load_job(options.job_file);
+    job = options.job_file.empty() ? study::parse_job(kDefaultJobToml, kDefaultJobName)
+                                   : study::load_job(options.job_file);
     domain = options.service.domain ? service::require_domain(*options.service.domain)
                                     : private_domain();
   } catch (const datafile::DataFileError& error) {
@@ -113,7 +115,8 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
     err << fmt::format("crashsweep run: job {} ({} cases) on {} worker(s), store {}, logs {}\n",
                        job.name, job.cases.size(), workers, options.store.string(), log.string());
     const std::string submission =
-        client.submit(job, options.job_file, milliseconds(options.service.timeout_s));
+        client.submit(job, options.job_file.empty() ? kDefaultJobName : options.job_file,
+                      milliseconds(options.service.timeout_s));
     end = follow_submission(client, job.name, submission, options.service, interrupted, true, err);
     pool.stop();
   } catch (const ServiceUnavailable& error) {

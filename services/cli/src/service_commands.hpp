@@ -16,15 +16,15 @@ struct ServiceOptions {
 };
 
 struct RunOptions {
-  std::filesystem::path job_file;
-  unsigned workers = 0;  ///< 0: the number of cores
+  std::filesystem::path job_file;  ///< empty: the main job, jobs/thesis-table-7-1.toml built in
+  unsigned workers = 0;            ///< 0: the number of cores
   std::filesystem::path store = "crashsweep.db";
   std::string format = "table";
   bool colour = false;
   ServiceOptions service;
 };
 
-/// `crashsweep run JOB.toml`: checks the job file (exit 2 before anything starts), starts a
+/// `crashsweep run [JOB.toml]`: checks the job file (exit 2 before anything starts), starts a
 /// coordinator and the workers on loopback, submits the job, shows its progress, prints the
 /// result table and stops the children. 0 all ok, 1 some cases failed, 2 invalid job, 3 the
 /// services could not be started or did not answer.

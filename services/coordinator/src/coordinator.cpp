@@ -149,7 +149,12 @@ void Coordinator::take_submissions() {
     };
     try {
       const study::Job parsed = study::parse_job(submission.spec_toml, origin);
-      const store::JobSummary summary = store_.create_job(parsed, model_version_);
+      store::JobSummary summary = store_.create_job(parsed, model_version_);
+      if (summary.state == "cancelled") {
+        // submitted again after a cancel: the cases not yet run are wanted after all
+        store_.reopen(summary.id);
+        summary = *store_.job(summary.name);
+      }
       if (const auto active = jobs_.find(summary.name); active != jobs_.end()) {
         active->second.submission = submission.id;
         active->second.changed = true;
@@ -188,11 +193,13 @@ void Coordinator::take_worker_status() {
     service::WorkerInfo status = service::worker_from(sample);
     auto [entry, added] = workers_.try_emplace(status.id);
     KnownWorker& worker = entry->second;
-    if (added || !worker.alive) {
+    if (added || !worker.alive || !worker.identified) {
       try {
         worker.participant = worker_reader_.writer_participant(info.publication_handle);
+        worker.identified = true;
       } catch (const transport::TransportError&) {
-        return;  // its writer left already; it will say so
+        worker.identified = false;
+        return;  // its writer is not matched (any more); its next announcement tries again
       }
       if (status.model_version != model_version_)
         spdlog::warn("worker {} runs model {}, not {}: it gets no cases", status.id,

@@ -71,6 +71,7 @@ class Coordinator {
   struct KnownWorker {
     service::WorkerInfo info;
     transport::ParticipantGuid participant{};
+    bool identified = false;  // participant known (looked up from its writer)
     bool alive = true;
     std::uint32_t in_flight = 0;
   };

@@ -16,6 +16,8 @@ namespace {
 
 using transport::Channel;
 
+constexpr auto kReannounce = std::chrono::seconds(5);
+
 }  // namespace
 
 Worker::Worker(const WorkerOptions& options)
@@ -59,9 +61,17 @@ void Worker::announce() {
 void Worker::run(const std::atomic<bool>& stop) {
   spdlog::info("worker {} serving with {} slot(s), model {}", info_.id, info_.slots,
                info_.model_version);
+  auto announced = std::chrono::steady_clock::now();
   while (!stop.load()) {
-    // the timeout only bounds how long a stop request waits
+    // the timeout bounds how long a stop request waits
     if (!waitset_.wait(DDS_MSECS(200)).empty()) take_assignments();
+    // now and then, even idle: a coordinator that lost this worker (frozen, a network cut, a
+    // restart) sees it alive again
+    if (std::chrono::steady_clock::now() - announced > kReannounce) {
+      const std::lock_guard lock(mutex_);
+      announce();
+      announced = std::chrono::steady_clock::now();
+    }
   }
   spdlog::info("worker {} stopping after {} case(s)", info_.id, info_.completed);
 }

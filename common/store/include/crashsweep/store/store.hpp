@@ -130,6 +130,8 @@ class Store {
   /// The cases of a job with their results, in case order.
   [[nodiscard]] std::vector<CaseRow> rows(std::int64_t job_id) const;
   void cancel(std::int64_t job_id);
+  /// Makes a cancelled job running again (its remaining cases are to be run).
+  void reopen(std::int64_t job_id);
 
  private:
   void execute(const char* sql) const;

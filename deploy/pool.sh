@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# A crashsweep pool as services in the background (what `crashsweep run` does for one job, kept
+# running for many):
+#   deploy/pool.sh start [--workers N] [--store PATH]   coordinator + N workers on this machine
+#   deploy/pool.sh worker [--slots N]                   one worker more (this or another machine)
+#   deploy/pool.sh stop                                 stops what `start`/`worker` started here
+# Then: crashsweep submit JOB.toml --wait; crashsweep status; crashsweep query --store PATH.
+# Environment: CRASHSWEEP_DOMAIN (default 0) is the pool's DDS domain; CYCLONEDDS_URI defaults to
+# deploy/cyclonedds/loopback.xml (one machine); for machines on a LAN use cyclonedds/lan.xml.
+# Logs and pid files go to ${CRASHSWEEP_POOL_DIR:-./crashsweep-pool}.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+bin="${CRASHSWEEP_BIN_DIR:-$root/build/release/services}"
+dir="${CRASHSWEEP_POOL_DIR:-$PWD/crashsweep-pool}"
+export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$root/deploy/cyclonedds/loopback.xml}"
+export CRASHSWEEP_DOMAIN="${CRASHSWEEP_DOMAIN:-0}"
+mkdir -p "$dir"
+
+program() {
+  for candidate in "$bin/$1" "$bin/${1#crashsweep-}/$1"; do
+    [ -x "$candidate" ] && { echo "$candidate"; return; }
+  done
+  echo "pool.sh: no $1 under $bin (build first: cmake --build build/release)" >&2
+  exit 3
+}
+
+start_one() {  # name, program, arguments...
+  local name="$1"; shift
+  "$@" >>"$dir/$name.log" 2>&1 &
+  echo $! >>"$dir/pids"
+  echo "started $name (pid $!), log $dir/$name.log" >&2
+}
+
+command="${1:-}"; shift || true
+case "$command" in
+  start)
+    workers="$(nproc)"; store="$PWD/crashsweep.db"
+    while [ $# -gt 0 ]; do
+      case "$1" in
+        --workers) workers="$2"; shift 2 ;;
+        --store) store="$2"; shift 2 ;;
+        *) echo "pool.sh start: unknown option $1" >&2; exit 2 ;;
+      esac
+    done
+    start_one coordinator "$(program crashsweep-coordinator)" --store "$store"
+    for i in $(seq 1 "$workers"); do
+      start_one "worker-$i" "$(program crashsweep-worker)" --slots 1
+    done
+    ;;
+  worker)
+    start_one "worker-$$" "$(program crashsweep-worker)" "$@"
+    ;;
+  stop)
+    [ -f "$dir/pids" ] || { echo "pool.sh: nothing started from $dir" >&2; exit 0; }
+    while read -r pid; do kill "$pid" 2>/dev/null || true; done <"$dir/pids"
+    rm -f "$dir/pids"
+    echo "stopped" >&2
+    ;;
+  *)
+    sed -n '2,12p' "$0" >&2
+    exit 2
+    ;;
+esac

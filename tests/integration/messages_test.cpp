@@ -1,0 +1,174 @@
+// The six topics' samples through common/service's conversions and a real Cyclone DDS domain on
+// loopback: what goes in comes out — every kind of case parameter, metrics, the job states, the
+// key of a worker that is gone.
+#include <chrono>
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <crashsweep/service/messages.hpp>
+#include <crashsweep/transport/dds.hpp>
+
+namespace crashsweep::service {
+namespace {
+
+using transport::Channel;
+
+dds_domainid_t test_domain() {
+  const char* text = std::getenv("CRASHSWEEP_TEST_DOMAIN");
+  return text == nullptr ? 92 : static_cast<dds_domainid_t>(std::strtoul(text, nullptr, 10));
+}
+
+// one writer and one reader of a channel on one participant; the reader waits on a waitset
+struct Loop {
+  explicit Loop(Channel channel)
+      : participant(test_domain()),
+        topic(participant, channel),
+        writer(participant, topic),
+        reader(participant, topic),
+        waitset(participant) {
+    waitset.attach(reader, 1);
+  }
+  // the first valid sample, converted by `from`, or nothing within 5 s
+  template <typename From>
+  auto next(From from) -> std::optional<decltype(from(nullptr))> {
+    std::optional<decltype(from(nullptr))> value;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (!value && std::chrono::steady_clock::now() < deadline) {
+      (void)waitset.wait(DDS_MSECS(500));
+      reader.take([&](const void* sample) {
+        if (!value) value = from(sample);
+      });
+    }
+    return value;
+  }
+  transport::Participant participant;
+  transport::Topic topic;
+  transport::Writer writer;
+  transport::Reader reader;
+  transport::WaitSet waitset;
+};
+
+TEST(Messages, AnAssignmentCarriesEveryKindOfParameter) {
+  Loop loop(Channel::kCaseAssignment);
+  Assignment sent;
+  sent.job = "thesis-table-7-1";
+  sent.case_index = 4;
+  sent.worker = "host:123";
+  sent.attempt = 2;
+  sent.scenario = "ptw-frontal";
+  sent.case_key = "0123456789abcdef";
+  sent.lease_s = 60.0;
+  sent.parameters = {{"ptw_kph", 30.0},
+                     {"vehicle_kph", 0.1 + 0.2},  // not a round number: every bit must survive
+                     {"helmet", false},
+                     {"vehicle", std::string("estate")}};
+  write(loop.writer, sent);
+  const auto got = loop.next(assignment_from);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->job, sent.job);
+  EXPECT_EQ(got->case_index, sent.case_index);
+  EXPECT_EQ(got->worker, sent.worker);
+  EXPECT_EQ(got->attempt, sent.attempt);
+  EXPECT_EQ(got->scenario, sent.scenario);
+  EXPECT_EQ(got->case_key, sent.case_key);
+  EXPECT_EQ(got->lease_s, sent.lease_s);
+  EXPECT_EQ(got->parameters, sent.parameters);
+}
+
+TEST(Messages, AResultCarriesItsStatusMetricsAndJson) {
+  Loop loop(Channel::kCaseResult);
+  for (const char* status : {"ok", "diverged", "failed", "invalid"}) {
+    Result sent;
+    sent.job = "helmet-study";
+    sent.case_index = 17;
+    sent.worker = "w";
+    sent.attempt = 1;
+    sent.status = status;
+    sent.message = "neck penetrates road by 5.7 m at t = 0.0038 s";
+    sent.cpu_s = 0.68;
+    sent.wall_s = 0.69;
+    sent.metrics = {{"hic15_main", 1329.5}, {"peak_g_floor", 249.0}};
+    sent.result_json = R"({"status":"ok"})";
+    write(loop.writer, sent);
+    const auto got = loop.next(result_from);
+    ASSERT_TRUE(got) << status;
+    EXPECT_EQ(got->status, sent.status);
+    EXPECT_EQ(got->message, sent.message);
+    EXPECT_EQ(got->metrics, sent.metrics);
+    EXPECT_EQ(got->result_json, sent.result_json);
+    EXPECT_EQ(got->cpu_s, sent.cpu_s);
+    EXPECT_EQ(got->wall_s, sent.wall_s);
+  }
+}
+
+TEST(Messages, ProgressSubmissionControlAndWorkerRoundTrip) {
+  Loop status(Channel::kJobStatus);
+  for (const JobState state : {JobState::kQueued, JobState::kRunning, JobState::kCompleted,
+                               JobState::kFailed, JobState::kCancelled, JobState::kRejected}) {
+    Progress sent;
+    sent.job = std::string("job-") + to_string(state);  // a key each: keep-last 1 keeps them all
+    sent.name = "n";
+    sent.submission = "n/host:1/42";
+    sent.state = state;
+    sent.total = 27;
+    sent.done = 20;
+    sent.failed = 1;
+    sent.running = 2;
+    sent.reused = 9;
+    sent.cases_per_second = 2.5;
+    sent.eta_s = 2.4;
+    sent.message = "m";
+    write(status.writer, sent);
+    const auto got = status.next(progress_from);
+    ASSERT_TRUE(got);
+    EXPECT_EQ(got->state, state);
+    EXPECT_EQ(got->submission, sent.submission);
+    EXPECT_EQ(got->done, 20U);
+    EXPECT_EQ(got->eta_s, 2.4);
+    EXPECT_EQ(is_terminal(state), state != JobState::kQueued && state != JobState::kRunning);
+  }
+
+  Loop submit(Channel::kJobSubmit);
+  write(submit.writer, Submission{"id", "smoke", "name = \"smoke\"\n", "jobs/smoke.toml", "me"});
+  const auto submission = submit.next(submission_from);
+  ASSERT_TRUE(submission);
+  EXPECT_EQ(submission->spec_toml, "name = \"smoke\"\n");
+  EXPECT_EQ(submission->source_path, "jobs/smoke.toml");
+
+  Loop control(Channel::kJobControl);
+  write(control.writer, Control{"smoke"});
+  const auto cancel = control.next(control_from);
+  ASSERT_TRUE(cancel);
+  EXPECT_EQ(cancel->job, "smoke");
+}
+
+TEST(Messages, AWorkerThatLeavesIsSeenGoneWithItsKey) {
+  Loop loop(Channel::kWorkerStatus);
+  {
+    // a second participant plays the worker, and goes
+    transport::Participant worker_participant(test_domain());
+    transport::Topic topic(worker_participant, Channel::kWorkerStatus);
+    transport::Writer writer(worker_participant, topic);
+    write(writer, WorkerInfo{"host:7", "host", 7, 2, 2, 0, "abc"});
+    const auto seen = loop.next(worker_from);
+    ASSERT_TRUE(seen);
+    EXPECT_EQ(seen->slots, 2U);
+    EXPECT_EQ(seen->model_version, "abc");
+  }
+  std::optional<std::string> gone;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!gone && std::chrono::steady_clock::now() < deadline) {
+    (void)loop.waitset.wait(DDS_MSECS(500));
+    loop.reader.take_with_info([&](const void* sample, const dds_sample_info_t& info) {
+      if (!info.valid_data && info.instance_state != DDS_IST_ALIVE) gone = worker_key_from(sample);
+    });
+  }
+  ASSERT_TRUE(gone);
+  EXPECT_EQ(*gone, "host:7");
+}
+
+}  // namespace
+}  // namespace crashsweep::service

@@ -1,0 +1,135 @@
+// `crashsweep query` on a store filled by hand: the columns the issue asks for, filters, the
+// Table 7-1 pivot, refusals of what cannot be shown, full-precision CSV, and a cancelled job
+// opened again.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <crashsweep/store/store.hpp>
+#include <crashsweep/study/job_file.hpp>
+
+#include "query_command.hpp"
+#include "temp_dir.hpp"
+
+namespace crashsweep::cli {
+namespace {
+
+// the helmet study (9 speed pairs x helmet on/off), every case given a HIC that says which it is
+struct HelmetStore {
+  testing::TempDir dir;
+  store::Store store{dir.path() / "crashsweep.db"};
+  store::JobSummary job;
+  HelmetStore() {
+    const study::Job study = study::load_job(std::filesystem::path(CRASHSWEEP_SOURCE_DIR) / "jobs" /
+                                             "helmet-study.toml");
+    job = store.create_job(study, "model");
+    std::vector<store::CaseOutcome> outcomes;
+    for (std::size_t i = 0; i < study.cases.size(); ++i) {
+      const auto& p = study.cases[i];
+      store::CaseOutcome outcome;
+      outcome.job_id = job.id;
+      outcome.case_index = static_cast<std::int64_t>(i);
+      outcome.worker = "w";
+      // ptw * 1000 + vehicle, plus a third for no helmet
+      outcome.metrics.hic15_main = std::get<double>(p.at("ptw_kph")) * 1000.0 +
+                                   std::get<double>(p.at("vehicle_kph")) +
+                                   (std::get<bool>(p.at("helmet")) ? 0.0 : 1.0 / 3.0);
+      outcome.metrics.peak_g_main = 100.0;
+      outcomes.push_back(outcome);
+    }
+    store.record_outcomes(outcomes);
+    job = *store.job(job.name);
+  }
+};
+
+TEST(Query, CsvHasTheIssuesColumnsAndEveryCase) {
+  const HelmetStore s;
+  QueryOptions options;
+  options.format = "csv";
+  const std::string csv = query_text(s.store, s.job, options);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  // the swept parameters by name, in the job file's order, between status and the criteria
+  EXPECT_EQ(header.substr(0, header.find(",hic15_main")).substr(0, 22), "job,case_index,status,");
+  for (const char* column : {"helmet", "ptw_kph", "vehicle_kph", "hic15_main", "hic36_main",
+                             "peak_g_main", "hic15_floor", "hic36_floor", "peak_g_floor"})
+    EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 19);
+  // full precision: a third survives to the last digit
+  EXPECT_NE(csv.find("30030.333333333332"), std::string::npos) << csv;
+}
+
+TEST(Query, PivotIsTableSevenOneShapedOnceTheHelmetIsFixed) {
+  const HelmetStore s;
+  QueryOptions options;
+  options.pivot = "ptw_kph,vehicle_kph";
+  options.metric = "hic15_main";
+  // two cases per cell (helmet on and off): refused, with the way out named
+  try {
+    (void)query_text(s.store, s.job, options);
+    ADD_FAILURE() << "a pivot over two cases per cell was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("--where"), std::string::npos) << error.what();
+  }
+  options.where = {"helmet=true"};
+  options.format = "json";
+  const auto json = nlohmann::json::parse(query_text(s.store, s.job, options));
+  ASSERT_EQ(json["table"].size(), 4U);  // ptw 30, 48, 50, 70
+  const auto& row_30 = json["table"][0];
+  EXPECT_EQ(row_30["ptw_kph \\ vehicle_kph"], "30");
+  EXPECT_EQ(row_30["50"], 30050.0);
+  EXPECT_TRUE(row_30["0"].is_null());  // no 30-0 pair in the thesis
+}
+
+TEST(Query, FiltersColumnsAndRefusals) {
+  const HelmetStore s;
+  QueryOptions options;
+  options.format = "json";
+  options.columns = {"case_index", "hic15_main", "worker"};
+  options.where = {"ptw_kph=70", "vehicle_kph=50", "helmet=false"};
+  const auto json = nlohmann::json::parse(query_text(s.store, s.job, options));
+  ASSERT_EQ(json.size(), 1U);
+  EXPECT_EQ(json[0].size(), 3U);
+  EXPECT_NEAR(json[0]["hic15_main"].get<double>(), 70050.333, 1e-3);
+
+  options.where = {"no_such=1"};
+  EXPECT_THROW((void)query_text(s.store, s.job, options), std::invalid_argument);
+  options.where = {"ptw_kph=fast"};
+  EXPECT_THROW((void)query_text(s.store, s.job, options), std::invalid_argument);
+  options.where = {};
+  options.columns = {"hic99"};
+  EXPECT_THROW((void)query_text(s.store, s.job, options), std::invalid_argument);
+  options.columns = {};
+  options.pivot = "ptw_kph,vehicle_kph";
+  options.metric = "speed";
+  EXPECT_THROW((void)query_text(s.store, s.job, options), std::invalid_argument);
+}
+
+TEST(Query, ColourBandsOnlyWhenAsked) {
+  const HelmetStore s;
+  QueryOptions options;
+  options.where = {"ptw_kph=30", "vehicle_kph=30", "helmet=true"};
+  EXPECT_EQ(query_text(s.store, s.job, options).find('\x1b'), std::string::npos);
+  options.colour = true;
+  const std::string coloured = query_text(s.store, s.job, options);
+  EXPECT_NE(coloured.find("\x1b[31m30030"), std::string::npos) << coloured;  // HIC over 1000
+  EXPECT_NE(coloured.find("\x1b[32m100"), std::string::npos) << coloured;    // 100 g
+}
+
+TEST(Query, ACancelledJobOpenedAgainIsRunning) {
+  const testing::TempDir dir;
+  store::Store store(dir.path() / "crashsweep.db");
+  const study::Job smoke =
+      study::load_job(std::filesystem::path(CRASHSWEEP_SOURCE_DIR) / "jobs" / "smoke.toml");
+  const auto job = store.create_job(smoke, "model");
+  store.cancel(job.id);
+  EXPECT_EQ(store.job("smoke")->state, "cancelled");
+  EXPECT_TRUE(store.unfinished_jobs().empty());
+  store.reopen(job.id);
+  EXPECT_EQ(store.job("smoke")->state, "running");
+  EXPECT_EQ(store.unfinished_jobs().size(), 1U);
+}
+
+}  // namespace
+}  // namespace crashsweep::cli
