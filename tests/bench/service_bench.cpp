@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -42,10 +44,25 @@ double peak_memory_mib(pid_t pid) {
   return 0.0;
 }
 
+// the CPU time a process has used so far, s (utime + stime of /proc/PID/stat)
+double cpu_time_s(pid_t pid) {
+  std::ifstream stat(fmt::format("/proc/{}/stat", pid));
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  // fields after the command name in parentheses, which may hold spaces
+  std::istringstream fields(text.substr(text.rfind(')') + 2));
+  std::string field;
+  double ticks = 0.0;
+  for (int i = 3; i <= 15 && fields >> field; ++i) {
+    if (i == 14 || i == 15) ticks += std::stod(field);
+  }
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
 struct ServiceRun {
   double wall_s = 0.0;
   double cases_cpu_s = 0.0;  // what the workers report the cases themselves took
   double coordinator_peak_mib = 0.0;
+  double coordinator_cpu_s = 0.0;
 };
 
 // a coordinator and `workers` workers on a fresh store; the job submitted and followed to its end
@@ -67,6 +84,7 @@ ServiceRun through_service(const fs::path& job, unsigned workers, const fs::path
   ServiceRun run;
   run.wall_s = seconds_since(start);
   run.coordinator_peak_mib = peak_memory_mib(coordinator.pid());
+  run.coordinator_cpu_s = cpu_time_s(coordinator.pid());
   if (submit.exit_code != 0)
     throw std::runtime_error(
         fmt::format("submit --wait exited {}: {}", submit.exit_code, submit.err));
@@ -160,6 +178,9 @@ int main(int argc, char** argv) {
     std::cout << fmt::format(
         "  coordination: wall - cases' CPU / 2 {:8.2f} ms per case\n",
         1e3 * (many.wall_s - many.cases_cpu_s / 2.0) / static_cast<double>(drop_cases));
+    std::cout << fmt::format(
+        "  coordinator CPU                     {:8.2f} s ({:.0f} us per case)\n",
+        many.coordinator_cpu_s, 1e6 * many.coordinator_cpu_s / static_cast<double>(drop_cases));
     std::cout << fmt::format("  coordinator peak memory             {:8.1f} MiB\n",
                              many.coordinator_peak_mib);
   } catch (const std::exception& error) {

@@ -238,7 +238,8 @@ TEST(Service, WorkerKilledMidCaseLosesNoCase) {
         }
         return killed_case.has_value();
       },
-      std::chrono::seconds(60)));
+      std::chrono::seconds(60)))
+      << testing::read_text(pool.log);
   victim.kill_now();
   const auto killed_at = Clock::now();
   ASSERT_TRUE(wait_for(
@@ -246,7 +247,8 @@ TEST(Service, WorkerKilledMidCaseLosesNoCase) {
         const auto rows = rows_of(pool.store, "kill");
         return rows[static_cast<std::size_t>(*killed_case)].worker == worker_id(survivor);
       },
-      std::chrono::seconds(60)));
+      std::chrono::seconds(60)))
+      << testing::read_text(pool.log);
   const double handover_s = std::chrono::duration<double>(Clock::now() - killed_at).count();
   ASSERT_TRUE(wait_for([&] { return all_finished(rows_of(pool.store, "kill"), cases); },
                        std::chrono::seconds(120)))
@@ -280,7 +282,8 @@ TEST(Service, WorkerFrozenPastItsLivelinessIsReplacedAndItsLateResultIgnored) {
         }
         return frozen_case.has_value();
       },
-      std::chrono::seconds(60)));
+      std::chrono::seconds(60)))
+      << testing::read_text(pool.log);
   frozen.signal(SIGSTOP);
   const auto frozen_at = Clock::now();
   ASSERT_TRUE(wait_for(
@@ -288,7 +291,8 @@ TEST(Service, WorkerFrozenPastItsLivelinessIsReplacedAndItsLateResultIgnored) {
         const auto rows = rows_of(pool.store, "freeze");
         return rows[static_cast<std::size_t>(*frozen_case)].worker == worker_id(other);
       },
-      std::chrono::seconds(60)));
+      std::chrono::seconds(60)))
+      << testing::read_text(pool.log);
   const double handover_s = std::chrono::duration<double>(Clock::now() - frozen_at).count();
   // thawed, it finishes the case it had and reports it: too late, the attempt is superseded
   frozen.signal(SIGCONT);
@@ -327,7 +331,8 @@ TEST(Service, CoordinatorRestartedOnTheSameStoreResumesTheJob) {
           finished += row.status == "ok" ? 1U : 0U;
         return finished >= 2;
       },
-      std::chrono::seconds(60)));
+      std::chrono::seconds(60)))
+      << testing::read_text(pool.log);
   coordinator->kill_now();
   coordinator.reset();
   coordinator.emplace(pool.coordinator(), pool.log);
@@ -362,7 +367,8 @@ TEST(Service, WorkerJoiningMidJobTakesWork) {
         }
         return false;
       },
-      std::chrono::seconds(60)));
+      std::chrono::seconds(60)))
+      << testing::read_text(pool.log);
   ServiceProcess late(pool.worker(), pool.log);
   // `submit --wait` of the same job follows it to its end (it is the same job: not run twice)
   const auto wait = run_process(

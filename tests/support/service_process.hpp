@@ -1,12 +1,14 @@
 #pragma once
 
 // A service started in the background for a test: a coordinator, a worker, a cli waiting on a
-// job. Its output goes to a log file; it is stopped (SIGTERM, then SIGKILL) when this goes.
+// job. Its output goes to a log file; it is stopped (SIGTERM, then SIGKILL) when this goes, and
+// killed if the test process dies first.
 #include <csignal>
 #include <fcntl.h>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
@@ -21,9 +23,14 @@ class ServiceProcess {
     argv.reserve(copy.size() + 1);
     for (auto& argument : copy) argv.push_back(argument.data());
     argv.push_back(nullptr);
+    const pid_t parent = getpid();
     pid_ = fork();
     if (pid_ < 0) throw std::runtime_error("cannot fork for " + arguments.front());
     if (pid_ == 0) {
+      // a test that dies (a crash, a timeout) takes its services with it: a survivor on the
+      // domain would answer the next run's requests
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (getppid() != parent) _exit(127);
       const int null_fd = open("/dev/null", O_RDONLY);
       const int log_fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
       dup2(null_fd, 0);

@@ -388,8 +388,8 @@ std::vector<CaseRow> Store::rows(std::int64_t job_id) const {
   Statement select(db_,
                    "SELECT j.name, c.case_index, c.state, c.parameters_json, r.status, r.message, "
                    "r.hic15_main, r.hic36_main, r.peak_g_main, r.hic15_floor, r.hic36_floor, "
-                   "r.peak_g_floor, r.thac, r.throw_distance_m, r.cpu_s, c.worker, c.attempt FROM "
-                   "cases c JOIN jobs j "
+                   "r.peak_g_floor, r.thac, r.throw_distance_m, r.cpu_s, c.worker, c.attempt, "
+                   "r.result_json FROM cases c JOIN jobs j "
                    "ON j.id = c.job_id LEFT JOIN results r ON r.key = c.key WHERE c.job_id = ? "
                    "ORDER BY c.case_index");
   select.bind(1, job_id);
@@ -414,6 +414,7 @@ std::vector<CaseRow> Store::rows(std::int64_t job_id) const {
     row.cpu_s = select.real(14).value_or(0.0);
     row.worker = select.text(15);
     row.attempt = select.integer(16);
+    row.result_json = select.text(17);
     rows.push_back(std::move(row));
   }
   return rows;

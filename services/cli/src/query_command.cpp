@@ -61,6 +61,14 @@ Row row_of(const store::CaseRow& row) {
     const auto value = metric(row.metrics, name);
     r.cells[name] = value ? nlohmann::json(*value) : nlohmann::json(nullptr);
   }
+  // the rest of the result's scalars are columns too (a ride's peaks, a crash's throw, ...)
+  const nlohmann::json result = nlohmann::json::parse(row.result_json, nullptr, false);
+  if (result.is_object()) {
+    for (const auto& [name, value] : result.items()) {
+      if ((value.is_number() || value.is_boolean()) && !r.cells.contains(name))
+        r.cells[name] = value;
+    }
+  }
   return r;
 }
 
@@ -181,9 +189,13 @@ std::string pivot(const std::vector<Row>& rows, const QueryOptions& options) {
     throw std::invalid_argument(fmt::format("--pivot '{}': expected ROW,COL", options.pivot));
   const std::string row_name = options.pivot.substr(0, comma);
   const std::string column_name = options.pivot.substr(comma + 1);
-  if (!is_metric(options.metric))
-    throw std::invalid_argument(
-        fmt::format("--metric {}: not a metric (hic15_main, ...)", options.metric));
+  const bool known =
+      is_metric(options.metric) || std::any_of(rows.begin(), rows.end(), [&](const Row& row) {
+        return row.cells.contains(options.metric);
+      });
+  if (!known)
+    throw std::invalid_argument(fmt::format(
+        "--metric {}: not a metric of this job (hic15_main, peak_g_floor, ...)", options.metric));
   std::vector<nlohmann::json> row_values;
   std::vector<nlohmann::json> column_values;
   std::map<std::pair<std::string, std::string>, std::vector<nlohmann::json>> cells;
@@ -198,7 +210,9 @@ std::string pivot(const std::vector<Row>& rows, const QueryOptions& options) {
       row_values.push_back(r);
     if (std::find(column_values.begin(), column_values.end(), c) == column_values.end())
       column_values.push_back(c);
-    cells[{cell_text(r), cell_text(c)}].push_back(row.cells.at(options.metric));
+    const auto value = row.cells.find(options.metric);
+    cells[{cell_text(r), cell_text(c)}].push_back(value == row.cells.end() ? nlohmann::json(nullptr)
+                                                                           : value->second);
   }
   std::sort(row_values.begin(), row_values.end(), numeric_less);
   std::sort(column_values.begin(), column_values.end(), numeric_less);
@@ -260,12 +274,18 @@ std::string query_text(const store::Store& store, const store::JobSummary& job,
     columns = {"job", "case_index", "status"};
     columns.insert(columns.end(), job.swept.begin(), job.swept.end());
     columns.insert(columns.end(), metric_names().begin(), metric_names().begin() + 6);
+    // a ride has no impact: its oscillations are what a user looks at
+    if (job.scenario == "ride")
+      columns.insert(columns.end(), {"frame_peak_dx_m", "frame_peak_dy_m",
+                                     "trunk_peak_rotation_rad", "head_peak_rotation_rad"});
   }
   for (const auto& column : columns) {
-    for (const auto& row : kept) {
-      if (!row.cells.contains(column))
-        throw std::invalid_argument(fmt::format("--columns: no column {}", column));
-    }
+    // a result's own column is missing where the case has not run (or failed early)
+    const bool known = std::any_of(kept.begin(), kept.end(),
+                                   [&](const Row& row) { return row.cells.contains(column); });
+    if (!known && !kept.empty())
+      throw std::invalid_argument(fmt::format("--columns: no column {}", column));
+    for (auto& row : kept) row.cells.try_emplace(column, nullptr);
   }
   if (options.format == "csv") return csv(columns, kept);
   if (options.format == "json") {

@@ -12,10 +12,12 @@ namespace crashsweep::cli {
 /// Options of `crashsweep query` (the summary store, read only; no DDS).
 struct QueryOptions {
   std::filesystem::path store = "crashsweep.db";
-  std::string job;                   ///< name or id; empty: the latest job
-  std::vector<std::string> columns;  ///< empty: job, case_index, status, swept parameters, metrics
-  std::vector<std::string> where;    ///< NAME=VALUE on a parameter, status, worker, ...
-  std::string pivot;                 ///< "ROW,COL": a table of one metric
+  std::string job;  ///< name or id; empty: the latest job
+  /// empty: job, case_index, status, swept parameters, the six head criteria (and a ride's peaks);
+  /// any parameter, metric or scalar of the stored result JSON may be named
+  std::vector<std::string> columns;
+  std::vector<std::string> where;  ///< NAME=VALUE on a parameter, status, worker, ...
+  std::string pivot;               ///< "ROW,COL": a table of one metric
   std::string metric = "hic15_main";
   std::string format = "table";  ///< table, csv or json
   bool colour = false;           ///< colour bands on the criteria (a terminal without NO_COLOR)

@@ -85,6 +85,7 @@ struct CaseRow {
   std::string message;
   CaseMetrics metrics;
   double cpu_s = 0.0;
+  std::string result_json;   ///< the whole result as the worker reported it (empty before)
   std::string worker;        ///< who ran it (or runs it now)
   std::int64_t attempt = 0;  ///< hand-outs so far (more than 1: it was re-assigned)
 };
