@@ -5,14 +5,14 @@
 #   deploy/pool.sh worker [--slots N]                   one worker more (this or another machine)
 #   deploy/pool.sh stop                                 stops what `start`/`worker` started here
 # Then: crashsweep submit JOB.toml --wait; crashsweep status; crashsweep query --store PATH.
-# Environment: CRASHSWEEP_DOMAIN (default 0) is the pool's DDS domain; CYCLONEDDS_URI defaults to
-# deploy/cyclonedds/loopback.xml (one machine); for machines on a LAN use cyclonedds/lan.xml.
+# Environment: CRASHSWEEP_DOMAIN (default 0) is the pool's DDS domain; without CYCLONEDDS_URI every
+# crashsweep program uses the built-in loopback configuration (one machine); for machines on a LAN
+# export CYCLONEDDS_URI=file://.../deploy/cyclonedds/lan.xml for the pool and the cli alike.
 # Logs and pid files go to ${CRASHSWEEP_POOL_DIR:-./crashsweep-pool}.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${CRASHSWEEP_BIN_DIR:-$root/build/release/services}"
 dir="${CRASHSWEEP_POOL_DIR:-$PWD/crashsweep-pool}"
-export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$root/deploy/cyclonedds/loopback.xml}"
 export CRASHSWEEP_DOMAIN="${CRASHSWEEP_DOMAIN:-0}"
 mkdir -p "$dir"
 

@@ -7,9 +7,7 @@ target_link_libraries(crashsweep_cli_commands
   PRIVATE fmt::fmt)
 
 # the commands that talk to the services (DDS) or read the store; `run` starts the services, so
-# it knows where the build puts them and carries the loopback configuration built in
-file(READ ${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml CRASHSWEEP_LOOPBACK_XML)
-configure_file(src/loopback_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/loopback_config.hpp @ONLY)
+# it knows where the build puts them
 # `crashsweep run` without a job file runs the main job, built in from jobs/
 file(READ ${PROJECT_SOURCE_DIR}/jobs/thesis-table-7-1.toml CRASHSWEEP_DEFAULT_JOB_TOML)
 configure_file(src/default_job.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_job.hpp @ONLY)

@@ -166,6 +166,22 @@ TEST(Service, RunSmokeJobPrintsTableAndRerunReusesEveryCase) {
   EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 5) << csv.out;
   EXPECT_EQ(csv.out.find(",ok,2,frontal,") != std::string::npos, true) << csv.out;
 
+  // through the service, bit for bit what `crashsweep simulate` gives for the same case
+  const auto alone =
+      run_process({CRASHSWEEP_BINARY, "simulate", "--scenario", "head-drop", "--impact-speed-mps",
+                   "2.716", "--orientation", "crown", "--format", "json"},
+                  dir.path());
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  const auto simulated = nlohmann::json::parse(alone.out);
+  const auto stored = nlohmann::json::parse(
+      run_process({CRASHSWEEP_BINARY, "query", "--store", store.string(), "--format", "json",
+                   "--where", "impact_speed_mps=2.716", "--where", "orientation=crown"},
+                  dir.path())
+          .out);
+  ASSERT_EQ(stored.size(), 1U);
+  EXPECT_EQ(stored[0]["peak_g_main"].get<double>(), simulated["peak_g"].get<double>());
+  EXPECT_EQ(stored[0]["hic15_main"].get<double>(), simulated["hic15"]["value"].get<double>());
+
   // the same job again: every case comes from the store, none is computed
   const auto again = run_process({CRASHSWEEP_BINARY, "run", job, "--workers", "1", "--store",
                                   store.string(), "--domain", domain(0), "--format", "json"},
@@ -311,6 +327,49 @@ TEST(Service, WorkerFrozenPastItsLivelinessIsReplacedAndItsLateResultIgnored) {
       wait_for([&] { return testing::read_text(pool.log).find("ignored") != std::string::npos; },
                std::chrono::seconds(30)))
       << testing::read_text(pool.log);
+}
+
+TEST(Service, ACaseOutlivingItsLeaseIsAssignedAgain) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 9);
+  // many cheap drops (milliseconds each), a lease of 0.3 s, and one worker frozen for 1 s: less
+  // than its 2 s liveliness, so it is the lease that takes its cases away
+  const int cases = 1000;
+  std::string speeds;
+  for (int i = 0; i < cases / 4; ++i)
+    speeds += fmt::format("{}{:.3f}", i == 0 ? "" : ", ", 1.0 + 0.01 * i);
+  const auto job =
+      dir.write("lease.toml", fmt::format("name = \"lease\"\nscenario = \"head-drop\"\n"
+                                          "[sweep]\nimpact_speed_mps = [{}]\n"
+                                          "orientation = [\"frontal\", \"lateral\", "
+                                          "\"occipital\", \"crown\"]\n",
+                                          speeds));
+  ServiceProcess coordinator(pool.coordinator("0.3"), pool.log);
+  ServiceProcess stuck(pool.worker(), pool.log);
+  ServiceProcess other(pool.worker(), pool.log);
+  ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
+  const std::string stuck_id = worker_id(stuck);
+  ASSERT_TRUE(wait_for(
+      [&] {
+        for (const auto& row : rows_of(pool.store, "lease")) {
+          if (row.status == "running" && row.worker == stuck_id) return true;
+        }
+        return false;
+      },
+      std::chrono::seconds(60)))
+      << testing::read_text(pool.log);
+  stuck.signal(SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  stuck.signal(SIGCONT);
+  ASSERT_TRUE(wait_for([&] { return all_finished(rows_of(pool.store, "lease"), cases); },
+                       std::chrono::seconds(120)))
+      << testing::read_text(pool.log);
+  const Tally t = tally(rows_of(pool.store, "lease"), cases);
+  report("lease", t);
+  EXPECT_EQ(t.completed, static_cast<std::size_t>(cases));
+  EXPECT_EQ(t.lost, 0U);
+  EXPECT_GE(t.reassigned, 1U);
+  EXPECT_NE(testing::read_text(pool.log).find("lease expired"), std::string::npos);
 }
 
 TEST(Service, CoordinatorRestartedOnTheSameStoreResumesTheJob) {

@@ -16,8 +16,6 @@
 
 #include <fmt/format.h>
 
-#include "loopback_config.hpp"
-
 namespace crashsweep::cli {
 namespace {
 
@@ -25,8 +23,6 @@ namespace {
 constexpr auto kGrace = std::chrono::seconds(10);
 
 }  // namespace
-
-const char* loopback_config() { return kLoopbackConfig; }
 
 std::filesystem::path service_program(const std::string& name) {
   std::error_code error;

@@ -40,7 +40,4 @@ class LocalPool {
 /// else where the build put it. Throws std::runtime_error if neither exists.
 std::filesystem::path service_program(const std::string& name);
 
-/// The Cyclone DDS configuration for one machine (deploy/cyclonedds/loopback.xml, built in).
-const char* loopback_config();
-
 }  // namespace crashsweep::cli

@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <crashsweep/service/dds_config.hpp>
+
 #include "criteria_command.hpp"
 #include "exit_code.hpp"
 #include "query_command.hpp"
@@ -207,7 +209,9 @@ int main(int argc, char** argv) {
     return run_query(query, std::cout, std::cerr);
   }
 
-  // the service commands stop cleanly on Ctrl-C (run stops its children)
+  // the service commands stop cleanly on Ctrl-C (run stops its children); on one machine they
+  // and the services meet on the loopback configuration unless CYCLONEDDS_URI says otherwise
+  crashsweep::service::default_to_loopback();
   std::signal(SIGINT, interrupt);
   std::signal(SIGTERM, interrupt);
   const bool progress = isatty(STDERR_FILENO) != 0;

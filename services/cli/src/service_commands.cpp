@@ -103,8 +103,6 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
     err << "crashsweep run: " << error.what() << '\n';
     return kExitInvalidInput;
   }
-  // the children inherit the configuration: loopback, unless the user gave one
-  if (std::getenv("CYCLONEDDS_URI") == nullptr) setenv("CYCLONEDDS_URI", loopback_config(), 1);
   const unsigned workers =
       options.workers > 0 ? options.workers : std::max(1U, std::thread::hardware_concurrency());
   const std::filesystem::path log = options.store.string() + ".log";

@@ -8,6 +8,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <crashsweep/service/dds_config.hpp>
 #include <crashsweep/service/domain.hpp>
 
 #include "coordinator.hpp"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   spdlog::set_default_logger(spdlog::stderr_color_st("coordinator"));
+  crashsweep::service::default_to_loopback();
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
