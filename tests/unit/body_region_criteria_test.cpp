@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -102,7 +103,7 @@ TEST(ColourBand, Table7_1Thresholds) {
   EXPECT_EQ(hic_band(750.0), ColourBand::kYellow);
   EXPECT_EQ(hic_band(1000.0), ColourBand::kYellow);
   EXPECT_EQ(hic_band(1000.1), ColourBand::kRed);
-  EXPECT_EQ(hic_band(NAN), ColourBand::kRed);
+  EXPECT_EQ(hic_band(std::numeric_limits<double>::quiet_NaN()), ColourBand::kRed);
   EXPECT_EQ(peak_g_band(249.0), ColourBand::kGreen);
   EXPECT_EQ(peak_g_band(250.0), ColourBand::kYellow);
   EXPECT_EQ(peak_g_band(350.0), ColourBand::kYellow);

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,8 @@ TEST(SkullFracture, MatchesTheProbabilitiesTheThesisQuotes) {
   // the median of the log-normal is exp(μ)
   EXPECT_NEAR(skull_fracture_probability(std::exp(6.96352)), 0.5, 1e-12);
   EXPECT_EQ(skull_fracture_probability(0.0), 0.0);
-  EXPECT_THROW(skull_fracture_probability(NAN), std::invalid_argument);
+  EXPECT_THROW(skull_fracture_probability(std::numeric_limits<double>::quiet_NaN()),
+               std::invalid_argument);
 }
 
 TEST(Gambit, OneAtEitherCriticalValueAlone) {

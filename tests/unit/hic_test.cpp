@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -116,7 +117,9 @@ TEST(Hic, PrunedSearchEqualsEveryPairOnRandomPulseTrains) {
 TEST(Hic, RefusesBadInput) {
   EXPECT_THROW(hic(half_sine_mps2(10.0, 0.01, 10000.0), 0.0), std::invalid_argument);
   EXPECT_THROW(hic(Channel{0.0, 10000.0, {1.0}}, 0.015), std::invalid_argument);
-  EXPECT_THROW(hic(Channel{0.0, 10000.0, {1.0, NAN, 2.0}}, 0.015), std::invalid_argument);
+  EXPECT_THROW(
+      hic(Channel{0.0, 10000.0, {1.0, std::numeric_limits<double>::quiet_NaN(), 2.0}}, 0.015),
+      std::invalid_argument);
   EXPECT_THROW(hic(Channel{0.0, 0.0, {1.0, 2.0}}, 0.015), std::invalid_argument);
 }
 

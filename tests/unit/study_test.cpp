@@ -106,6 +106,25 @@ TEST(JobFile, EveryErrorNamesTheLineAndTheKey) {
             std::string::npos);
 }
 
+TEST(JobFile, NamesTheModelDataKnowAreCheckedWithTheirLine) {
+  const KnownNames known{{"vehicle", {"estate", "none", "van"}}};
+  const std::string text =
+      "name = \"j\"\nscenario = \"ptw-frontal\"\n[sweep]\n"
+      "vehicle = [\"van\", \"bus\"]\n";
+  try {
+    (void)parse_job(text, "job.toml", known);
+    ADD_FAILURE() << "a vehicle the model data do not have was accepted";
+  } catch (const datafile::DataFileError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("job.toml:4: sweep.vehicle: 'bus' is not one of "
+                        "estate, none, van"),
+              std::string::npos)
+        << error.what();
+  }
+  // without the list, any name passes here (the worker's case then says what is missing)
+  EXPECT_EQ(parse_job(text, "job.toml").cases.size(), 2U);
+}
+
 TEST(CaseKey, TheSameCaseHasTheSameKeyWhereverItComesFrom) {
   const Job table = load_job(job_path("thesis-table-7-1.toml"));
   const Job helmet = load_job(job_path("helmet-study.toml"));

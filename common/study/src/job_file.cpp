@@ -24,7 +24,8 @@ const ParameterSpec* find_spec(const std::vector<ParameterSpec>& specs, const st
 
 // one value of parameter `spec` from a TOML node, checked against its kind and range
 ParameterValue read_value(const TomlFields& fields, const toml::node& node,
-                          const ParameterSpec& spec, const std::string& key) {
+                          const ParameterSpec& spec, const std::string& key,
+                          const KnownNames& known) {
   switch (spec.kind) {
     case ParameterSpec::Kind::kNumber: {
       const double value = fields.number(node, "", key);
@@ -45,10 +46,12 @@ ParameterValue read_value(const TomlFields& fields, const toml::node& node,
       if (!node.is_string() || node.as_string()->get().empty())
         fields.fail(node, "", key, "expected a name");
       const std::string value = node.as_string()->get();
-      if (!spec.names.empty() &&
-          std::find(spec.names.begin(), spec.names.end(), value) == spec.names.end()) {
+      const auto listed = known.find(spec.name);
+      const std::vector<std::string>& names =
+          spec.names.empty() && listed != known.end() ? listed->second : spec.names;
+      if (!names.empty() && std::find(names.begin(), names.end(), value) == names.end()) {
         std::string allowed;
-        for (const auto& name : spec.names) allowed += (allowed.empty() ? "" : ", ") + name;
+        for (const auto& name : names) allowed += (allowed.empty() ? "" : ", ") + name;
         fields.fail(node, "", key, fmt::format("'{}' is not one of {}", value, allowed));
       }
       return value;
@@ -65,7 +68,7 @@ struct SweptList {
 std::vector<SweptList> read_lists(const TomlFields& fields, const toml::table& table,
                                   const std::vector<ParameterSpec>& specs,
                                   const std::string& section, std::set<std::string>& seen,
-                                  bool allow_zip) {
+                                  bool allow_zip, const KnownNames& known) {
   std::vector<SweptList> lists;
   for (const auto& [key_view, node] : table) {
     const std::string name(key_view.str());
@@ -81,7 +84,7 @@ std::vector<SweptList> read_lists(const TomlFields& fields, const toml::table& t
     if (values->empty()) fields.fail(node, "", key, "an empty list sweeps nothing");
     SweptList list{name, {}};
     for (const toml::node& item : *values)
-      list.values.push_back(read_value(fields, item, *spec, key));
+      list.values.push_back(read_value(fields, item, *spec, key, known));
     lists.push_back(std::move(list));
   }
   return lists;
@@ -89,7 +92,7 @@ std::vector<SweptList> read_lists(const TomlFields& fields, const toml::table& t
 
 }  // namespace
 
-Job parse_job(const std::string& text, const std::string& origin) {
+Job parse_job(const std::string& text, const std::string& origin, const KnownNames& known) {
   const TomlFields fields(origin);
   const toml::table document = fields.parse_text(text);
   fields.only(document, {"name", "scenario", "defaults", "sweep"}, "");
@@ -118,7 +121,7 @@ Job parse_job(const std::string& text, const std::string& origin) {
       const ParameterSpec* spec = find_spec(*specs, name);
       if (spec == nullptr)
         fields.fail(value, "", "defaults." + name, "not a parameter of this scenario");
-      base[name] = read_value(fields, value, *spec, "defaults." + name);
+      base[name] = read_value(fields, value, *spec, "defaults." + name, known);
     }
   }
 
@@ -129,11 +132,11 @@ Job parse_job(const std::string& text, const std::string& origin) {
   if (const toml::node* node = document.get("sweep"); node != nullptr) {
     const toml::table* sweep = node->as_table();
     if (sweep == nullptr) fields.fail(*node, "", "sweep", "expected a table");
-    crossed = read_lists(fields, *sweep, *specs, "sweep", seen, true);
+    crossed = read_lists(fields, *sweep, *specs, "sweep", seen, true, known);
     if (const toml::node* zip_node = sweep->get("zip"); zip_node != nullptr) {
       const toml::table* zip = zip_node->as_table();
       if (zip == nullptr) fields.fail(*zip_node, "", "sweep.zip", "expected a table");
-      zipped = read_lists(fields, *zip, *specs, "sweep.zip", seen, false);
+      zipped = read_lists(fields, *zip, *specs, "sweep.zip", seen, false, known);
       for (const auto& list : zipped) {
         if (list.values.size() != zipped.front().values.size()) {
           fields.fail(
@@ -183,12 +186,12 @@ Job parse_job(const std::string& text, const std::string& origin) {
   return job;
 }
 
-Job load_job(const std::filesystem::path& path) {
+Job load_job(const std::filesystem::path& path, const KnownNames& known) {
   std::ifstream input(path);
   if (!input) throw DataFileError(fmt::format("{}:0: cannot open the job file", path.string()));
   std::stringstream text;
   text << input.rdbuf();
-  return parse_job(text.str(), path.string());
+  return parse_job(text.str(), path.string(), known);
 }
 
 }  // namespace crashsweep::study

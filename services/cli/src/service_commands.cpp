@@ -10,6 +10,7 @@
 
 #include <crashsweep/datafile/toml_fields.hpp>
 #include <crashsweep/service/domain.hpp>
+#include <crashsweep/service/known_names.hpp>
 #include <crashsweep/store/store.hpp>
 #include <crashsweep/study/job_file.hpp>
 
@@ -92,8 +93,9 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
   study::Job job;
   dds_domainid_t domain = 0;
   try {
-    job = options.job_file.empty() ? study::parse_job(kDefaultJobToml, kDefaultJobName)
-                                   : study::load_job(options.job_file);
+    job = options.job_file.empty()
+              ? study::parse_job(kDefaultJobToml, kDefaultJobName, service::known_names())
+              : study::load_job(options.job_file, service::known_names());
     domain = options.service.domain ? service::require_domain(*options.service.domain)
                                     : private_domain();
   } catch (const datafile::DataFileError& error) {
@@ -151,7 +153,7 @@ int submit_job(const std::filesystem::path& job_file, bool wait, const ServiceOp
   study::Job job;
   dds_domainid_t domain = 0;
   try {
-    job = study::load_job(job_file);
+    job = study::load_job(job_file, service::known_names());
     domain = domain_of(options);
   } catch (const datafile::DataFileError& error) {
     err << "crashsweep submit: " << error.what() << '\n';

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include <crashsweep/datafile/toml_fields.hpp>
+#include <crashsweep/service/known_names.hpp>
 #include <crashsweep/service/model_version.hpp>
 #include <crashsweep/study/job_file.hpp>
 
@@ -54,6 +55,7 @@ Coordinator::Coordinator(const CoordinatorOptions& options)
     : options_(options),
       store_(options.store),
       model_version_(service::model_version()),
+      known_names_(service::known_names()),
       participant_(options.domain),
       submit_topic_(participant_, Channel::kJobSubmit),
       status_topic_(participant_, Channel::kJobStatus),
@@ -148,7 +150,7 @@ void Coordinator::take_submissions() {
       service::write(status_writer_, progress);
     };
     try {
-      const study::Job parsed = study::parse_job(submission.spec_toml, origin);
+      const study::Job parsed = study::parse_job(submission.spec_toml, origin, known_names_);
       store::JobSummary summary = store_.create_job(parsed, model_version_);
       if (summary.state == "cancelled") {
         // submitted again after a cancel: the cases not yet run are wanted after all

@@ -12,6 +12,7 @@
 
 #include <crashsweep/service/messages.hpp>
 #include <crashsweep/store/store.hpp>
+#include <crashsweep/study/job_file.hpp>
 #include <crashsweep/transport/dds.hpp>
 
 namespace crashsweep::coordinator {
@@ -93,6 +94,7 @@ class Coordinator {
   CoordinatorOptions options_;
   store::Store store_;
   std::string model_version_;
+  study::KnownNames known_names_;  // what job files are checked against (the vehicles here)
   transport::Participant participant_;
   transport::Topic submit_topic_;
   transport::Topic status_topic_;

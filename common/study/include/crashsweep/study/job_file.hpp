@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,11 @@ struct Job {
   std::vector<CaseParameters> cases;  ///< every parameter of every case, defaults filled in
 };
 
+/// Names a parameter may take that the study cannot know by itself (the vehicles are files of
+/// the model data): for each parameter, the allowed names. A parameter listed here is checked
+/// against them like one whose spec lists its names.
+using KnownNames = std::map<std::string, std::vector<std::string>>;
+
 /// The most cases one job may expand to.
 inline constexpr std::size_t kMaxCasesPerJob = 100000;
 
@@ -27,9 +33,9 @@ inline constexpr std::size_t kMaxCasesPerJob = 100000;
 /// NaN/inf, values out of range, empty lists, a parameter given in two places, zipped lists of
 /// different lengths and a job of more than kMaxCasesPerJob cases. Throws
 /// datafile::DataFileError "FILE:LINE: key: reason" before anything runs.
-Job load_job(const std::filesystem::path& path);
+Job load_job(const std::filesystem::path& path, const KnownNames& known = {});
 
 /// The same from text (what a coordinator receives); `origin` names it in errors.
-Job parse_job(const std::string& text, const std::string& origin);
+Job parse_job(const std::string& text, const std::string& origin, const KnownNames& known = {});
 
 }  // namespace crashsweep::study
