@@ -1,6 +1,5 @@
 #include "service_commands.hpp"
 
-#include <cstdlib>
 #include <map>
 #include <ostream>
 #include <thread>

@@ -92,7 +92,7 @@ void Coordinator::run(const std::atomic<bool>& stop) {
     expire_leases();
     flush_results();
     assign();
-    publish_progress(false);
+    publish_progress();
   }
   flush_results();
   spdlog::info("coordinator stopping; {} job(s) unfinished stay in the store", jobs_.size());
@@ -251,9 +251,6 @@ void Coordinator::requeue(ActiveJob& job, std::int64_t case_index, const char* w
 void Coordinator::take_results() {
   result_reader_.take([&](const void* sample) {
     service::Result result = service::result_from(sample);
-    if (const auto worker = workers_.find(result.worker); worker != workers_.end()) {
-      worker->second.info.completed += 1;
-    }
     const auto found = jobs_.find(result.job);
     if (found == jobs_.end()) return;  // a job finished or cancelled already
     ActiveJob& job = found->second;
@@ -431,10 +428,10 @@ void Coordinator::publish(const ActiveJob& job, service::JobState state,
   service::write(status_writer_, progress);
 }
 
-void Coordinator::publish_progress(bool force) {
+void Coordinator::publish_progress() {
   const auto now = Clock::now();
   for (auto& [name, job] : jobs_) {
-    if (!force && (!job.changed || now - job.published < kProgressInterval)) continue;
+    if (!job.changed || now - job.published < kProgressInterval) continue;
     publish(job, service::JobState::kRunning, "");
     job.published = now;
     job.changed = false;

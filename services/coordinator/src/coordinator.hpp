@@ -86,7 +86,8 @@ class Coordinator {
   void expire_leases();
   void flush_results();
   void assign();
-  void publish_progress(bool force);
+  /// Publishes the progress of every job that changed, at most every 250 ms each.
+  void publish_progress();
   void publish(const ActiveJob& job, service::JobState state, const std::string& message);
   void requeue(ActiveJob& job, std::int64_t case_index, const char* why);
   void lose_worker(const std::string& id, const char* why);
