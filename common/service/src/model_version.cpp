@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -11,26 +10,13 @@
 #include <crashsweep/planar/ride_model.hpp>
 #include <crashsweep/service/model_version.hpp>
 #include <crashsweep/sim/contact_table.hpp>
+#include <crashsweep/study/fnv1a.hpp>
 
 namespace crashsweep::service {
 namespace {
 
-class Fnv1a {
- public:
-  void add(const std::string& bytes) {
-    for (const char c : bytes) {
-      hash_ ^= static_cast<unsigned char>(c);
-      hash_ *= 1099511628211ULL;
-    }
-  }
-  [[nodiscard]] std::string hex() const { return fmt::format("{:016x}", hash_); }
-
- private:
-  std::uint64_t hash_ = 14695981039346656037ULL;
-};
-
 // every regular file under `dir`, by path relative to it, in name order
-void add_directory(Fnv1a& hash, const std::filesystem::path& dir, const std::string& label) {
+void add_directory(study::Fnv1a& hash, const std::filesystem::path& dir, const std::string& label) {
   std::error_code error;
   std::vector<std::filesystem::path> files;
   for (std::filesystem::recursive_directory_iterator it(dir, error), end; !error && it != end;
@@ -56,10 +42,10 @@ void add_directory(Fnv1a& hash, const std::filesystem::path& dir, const std::str
 }  // namespace
 
 std::string model_version() {
-  Fnv1a hash;
+  study::Fnv1a hash;
   add_directory(hash, sim::model_data_dir(), "sim");
   add_directory(hash, planar::ride_data_dir(), "planar");
-  return hash.hex();
+  return fmt::format("{:016x}", hash.value());
 }
 
 }  // namespace crashsweep::service

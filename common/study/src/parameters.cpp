@@ -1,8 +1,8 @@
-#include <cstdint>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include <crashsweep/study/fnv1a.hpp>
 #include <crashsweep/study/parameters.hpp>
 
 namespace crashsweep::study {
@@ -119,13 +119,9 @@ CaseKey case_key(const std::string& scenario, const std::string& model_version,
   CaseKey key;
   key.text = "scenario=" + scenario + ";model=" + model_version;
   for (const auto& [name, value] : parameters) key.text += ";" + name + "=" + canonical_text(value);
-  // FNV-1a, 64 bit
-  std::uint64_t hash = 14695981039346656037ULL;
-  for (const char c : key.text) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ULL;
-  }
-  key.hash = fmt::format("{:016x}", hash);
+  Fnv1a hash;
+  hash.add(key.text);
+  key.hash = fmt::format("{:016x}", hash.value());
   return key;
 }
 
