@@ -15,27 +15,11 @@
 namespace crashsweep::cli {
 namespace {
 
-const std::vector<std::string>& metric_names() {
-  static const std::vector<std::string> names{"hic15_main",  "hic36_main",      "peak_g_main",
-                                              "hic15_floor", "hic36_floor",     "peak_g_floor",
-                                              "thac",        "throw_distance_m"};
-  return names;
-}
-
-std::optional<double> metric(const store::CaseMetrics& m, const std::string& name) {
-  if (name == "hic15_main") return m.hic15_main;
-  if (name == "hic36_main") return m.hic36_main;
-  if (name == "peak_g_main") return m.peak_g_main;
-  if (name == "hic15_floor") return m.hic15_floor;
-  if (name == "hic36_floor") return m.hic36_floor;
-  if (name == "peak_g_floor") return m.peak_g_floor;
-  if (name == "thac") return m.thac;
-  if (name == "throw_distance_m") return m.throw_distance_m;
-  return std::nullopt;
-}
+using store::kMetricColumns;
 
 bool is_metric(const std::string& name) {
-  return std::find(metric_names().begin(), metric_names().end(), name) != metric_names().end();
+  return std::any_of(kMetricColumns.begin(), kMetricColumns.end(),
+                     [&](const store::MetricColumn& column) { return name == column.name; });
 }
 
 // one case as named cells: numbers stay numbers (for JSON and for comparing)
@@ -57,9 +41,9 @@ Row row_of(const store::CaseRow& row) {
     // flags read as a user writes them in a table
     r.cells[name] = value.is_boolean() ? nlohmann::json(value.get<bool>() ? "on" : "off") : value;
   }
-  for (const auto& name : metric_names()) {
-    const auto value = metric(row.metrics, name);
-    r.cells[name] = value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+  for (const auto& column : kMetricColumns) {
+    const auto& value = row.metrics.*column.field;
+    r.cells[column.name] = value ? nlohmann::json(*value) : nlohmann::json(nullptr);
   }
   // the rest of the result's scalars are columns too (a ride's peaks, a crash's throw, ...)
   const nlohmann::json result = nlohmann::json::parse(row.result_json, nullptr, false);
@@ -273,7 +257,7 @@ std::string query_text(const store::Store& store, const store::JobSummary& job,
   if (columns.empty()) {
     columns = {"job", "case_index", "status"};
     columns.insert(columns.end(), job.swept.begin(), job.swept.end());
-    columns.insert(columns.end(), metric_names().begin(), metric_names().begin() + 6);
+    for (std::size_t i = 0; i < 6; ++i) columns.emplace_back(kMetricColumns[i].name);
     // a ride has no impact: its oscillations are what a user looks at
     if (job.scenario == "ride")
       columns.insert(columns.end(), {"frame_peak_dx_m", "frame_peak_dy_m",

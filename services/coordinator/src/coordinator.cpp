@@ -30,14 +30,9 @@ double seconds(Clock::duration duration) { return std::chrono::duration<double>(
 store::CaseMetrics metrics_of(const service::Result& result) {
   store::CaseMetrics metrics;
   for (const auto& [name, value] : result.metrics) {
-    if (name == "hic15_main") metrics.hic15_main = value;
-    if (name == "hic36_main") metrics.hic36_main = value;
-    if (name == "peak_g_main") metrics.peak_g_main = value;
-    if (name == "hic15_floor") metrics.hic15_floor = value;
-    if (name == "hic36_floor") metrics.hic36_floor = value;
-    if (name == "peak_g_floor") metrics.peak_g_floor = value;
-    if (name == "thac") metrics.thac = value;
-    if (name == "throw_distance_m") metrics.throw_distance_m = value;
+    for (const auto& column : store::kMetricColumns) {
+      if (name == column.name) metrics.*column.field = value;
+    }
   }
   return metrics;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -31,6 +32,23 @@ struct CaseMetrics {
   std::optional<double> thac;
   std::optional<double> throw_distance_m;
 };
+
+/// A metric's name (as workers report it and queries show it) and its field: the one table of
+/// the typed columns, in the store's column order (the six head criteria first).
+struct MetricColumn {
+  const char* name;
+  std::optional<double> CaseMetrics::*field;
+};
+inline constexpr std::array<MetricColumn, 8> kMetricColumns{{
+    {"hic15_main", &CaseMetrics::hic15_main},
+    {"hic36_main", &CaseMetrics::hic36_main},
+    {"peak_g_main", &CaseMetrics::peak_g_main},
+    {"hic15_floor", &CaseMetrics::hic15_floor},
+    {"hic36_floor", &CaseMetrics::hic36_floor},
+    {"peak_g_floor", &CaseMetrics::peak_g_floor},
+    {"thac", &CaseMetrics::thac},
+    {"throw_distance_m", &CaseMetrics::throw_distance_m},
+}};
 
 /// What a finished case produced, as the worker reports it: status "ok", "diverged" or
 /// "failed", the message, its metrics, and the whole result as JSON.
