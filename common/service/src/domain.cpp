@@ -27,4 +27,8 @@ dds_domainid_t domain_from_environment() {
   return require_domain(domain);
 }
 
+dds_domainid_t domain_or_environment(const std::optional<long>& option) {
+  return option ? require_domain(*option) : domain_from_environment();
+}
+
 }  // namespace crashsweep::service

@@ -29,11 +29,6 @@ std::chrono::milliseconds milliseconds(double seconds) {
   return std::chrono::milliseconds(static_cast<std::int64_t>(1000.0 * seconds));
 }
 
-dds_domainid_t domain_of(const ServiceOptions& options) {
-  return options.domain ? service::require_domain(*options.domain)
-                        : service::domain_from_environment();
-}
-
 std::string progress_line(const Progress& p) {
   const std::uint32_t finished = p.done + p.failed;
   const double share = p.total > 0 ? static_cast<double>(finished) / p.total : 1.0;
@@ -153,7 +148,7 @@ int submit_job(const std::filesystem::path& job_file, bool wait, const ServiceOp
   dds_domainid_t domain = 0;
   try {
     job = study::load_job(job_file, service::known_names());
-    domain = domain_of(options);
+    domain = service::domain_or_environment(options.domain);
   } catch (const datafile::DataFileError& error) {
     err << "crashsweep submit: " << error.what() << '\n';
     return kExitInvalidInput;
@@ -184,7 +179,7 @@ int submit_job(const std::filesystem::path& job_file, bool wait, const ServiceOp
 int job_status(const std::string& job, bool watch, const ServiceOptions& options,
                const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err) {
   try {
-    ServiceClient client(domain_of(options));
+    ServiceClient client(service::domain_or_environment(options.domain));
     std::map<std::string, Progress> latest;
     // late-joiner history arrives at once; a short wait collects every job's latest
     client.follow(
@@ -228,7 +223,7 @@ int job_status(const std::string& job, bool watch, const ServiceOptions& options
 int cancel_job(const std::string& job, const ServiceOptions& options,
                const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err) {
   try {
-    ServiceClient client(domain_of(options));
+    ServiceClient client(service::domain_or_environment(options.domain));
     client.cancel(job, milliseconds(options.timeout_s));
     const bool cancelled = client.follow(
         [&](const Progress& p) { return p.name == job && p.state == JobState::kCancelled; },

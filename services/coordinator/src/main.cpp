@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -24,7 +25,7 @@ void request_stop(int /*signal*/) { stop_requested.store(true); }
 int main(int argc, char** argv) {
   CLI::App app{"crashsweep-coordinator: runs sweep jobs on a pool of crashsweep-worker processes"};
   crashsweep::coordinator::CoordinatorOptions options;
-  long domain = -1;
+  std::optional<long> domain;
   app.add_option("--store", options.store, "SQLite summary store")->capture_default_str();
   app.add_option("--lease-s", options.lease_s,
                  "a case not reported within this many seconds is assigned again")
@@ -38,8 +39,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
-    options.domain = domain >= 0 ? crashsweep::service::require_domain(domain)
-                                 : crashsweep::service::domain_from_environment();
+    options.domain = crashsweep::service::domain_or_environment(domain);
   } catch (const std::invalid_argument& error) {
     std::cerr << "crashsweep-coordinator: " << error.what() << '\n';
     return 2;

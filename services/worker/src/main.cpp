@@ -2,6 +2,7 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
   CLI::App app{"crashsweep-worker: runs the crash cases a crashsweep coordinator assigns to it"};
   crashsweep::worker::WorkerOptions options;
   options.slots = std::max(1U, std::thread::hardware_concurrency());
-  long domain = -1;
+  std::optional<long> domain;
   app.add_option("--slots", options.slots, "cases run at once (default: the number of cores)")
       ->check(CLI::Range(1U, 256U));
   app.add_option("--id", options.id, "worker id (default HOST:PID)");
@@ -37,8 +38,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   try {
-    options.domain = domain >= 0 ? crashsweep::service::require_domain(domain)
-                                 : crashsweep::service::domain_from_environment();
+    options.domain = crashsweep::service::domain_or_environment(domain);
   } catch (const std::invalid_argument& error) {
     std::cerr << "crashsweep-worker: " << error.what() << '\n';
     return 2;

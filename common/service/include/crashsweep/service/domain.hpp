@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include <dds/dds.h>
 
 namespace crashsweep::service {
@@ -10,5 +12,9 @@ dds_domainid_t domain_from_environment();
 
 /// Throws std::invalid_argument if `domain` is outside [0, 230].
 dds_domainid_t require_domain(long domain);
+
+/// A program's domain: its --domain option if given (checked as require_domain), else
+/// domain_from_environment(). Throws std::invalid_argument.
+dds_domainid_t domain_or_environment(const std::optional<long>& option);
 
 }  // namespace crashsweep::service
