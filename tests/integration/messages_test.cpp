@@ -90,6 +90,7 @@ TEST(Messages, AResultCarriesItsStatusMetricsAndJson) {
     sent.message = "neck penetrates road by 5.7 m at t = 0.0038 s";
     sent.cpu_s = 0.68;
     sent.wall_s = 0.69;
+    sent.simulated_s = 3.6;
     sent.metrics = {{"hic15_main", 1329.5}, {"peak_g_floor", 249.0}};
     sent.result_json = R"({"status":"ok"})";
     write(loop.writer, sent);
@@ -101,6 +102,7 @@ TEST(Messages, AResultCarriesItsStatusMetricsAndJson) {
     EXPECT_EQ(got->result_json, sent.result_json);
     EXPECT_EQ(got->cpu_s, sent.cpu_s);
     EXPECT_EQ(got->wall_s, sent.wall_s);
+    EXPECT_EQ(got->simulated_s, sent.simulated_s);
   }
 }
 

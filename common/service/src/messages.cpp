@@ -185,6 +185,7 @@ void write(const transport::Writer& writer, const Result& result) {
   sample.message = text(result.message);
   sample.cpu_s = result.cpu_s;
   sample.wall_s = result.wall_s;
+  sample.simulated_s = result.simulated_s;
   sample.metrics._maximum = static_cast<uint32_t>(metrics.size());
   sample.metrics._length = static_cast<uint32_t>(metrics.size());
   sample.metrics._buffer = metrics.data();
@@ -273,6 +274,7 @@ Result result_from(const void* sample) {
   result.message = text(s.message);
   result.cpu_s = s.cpu_s;
   result.wall_s = s.wall_s;
+  result.simulated_s = s.simulated_s;
   for (uint32_t i = 0; i < s.metrics._length; ++i)
     result.metrics.emplace_back(text(s.metrics._buffer[i].name), s.metrics._buffer[i].value);
   result.result_json = text(s.result_json);

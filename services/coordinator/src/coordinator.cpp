@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include <crashsweep/datafile/toml_fields.hpp>
@@ -35,13 +34,6 @@ store::CaseMetrics metrics_of(const service::Result& result) {
     }
   }
   return metrics;
-}
-
-double simulated_s_of(const std::string& result_json) {
-  const auto json = nlohmann::json::parse(result_json, nullptr, false);
-  if (json.is_object() && json.contains("simulated_s") && json["simulated_s"].is_number())
-    return json["simulated_s"].get<double>();
-  return 0.0;
 }
 
 }  // namespace
@@ -278,7 +270,7 @@ void Coordinator::take_results() {
     outcome.status = result.status;
     outcome.message = result.message;
     outcome.metrics = metrics_of(result);
-    outcome.simulated_s = simulated_s_of(result.result_json);
+    outcome.simulated_s = result.simulated_s;
     outcome.cpu_s = result.cpu_s;
     outcome.result_json = std::move(result.result_json);
     batch_.push_back(std::move(outcome));

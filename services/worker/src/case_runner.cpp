@@ -98,6 +98,7 @@ void run_scenario(const std::string& scenario, const study::CaseParameters& para
   }
   run.status = result["status"].get<std::string>();
   run.message = result["message"].get<std::string>();
+  if (result["simulated_s"].is_number()) run.simulated_s = result["simulated_s"].get<double>();
   run.result_json = result.dump();
 }
 

@@ -17,6 +17,7 @@ struct CaseRun {
   std::vector<std::pair<std::string, double>> metrics;
   std::string result_json = "{}";  ///< what `crashsweep simulate|ride --format json` prints
   double cpu_s = 0.0;              ///< CPU time of the calling thread, s
+  double simulated_s = 0.0;        ///< the physical time the case covered, s
 };
 
 /// Runs one case of `scenario` on the calling thread: the same runner as `crashsweep simulate`

@@ -121,6 +121,7 @@ void Worker::serve_slot() {
     result.cpu_s = run.cpu_s;
     result.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    result.simulated_s = run.simulated_s;
     result.metrics = run.metrics;
     result.result_json = run.result_json;
     if (run.status != "ok")

@@ -80,6 +80,7 @@ struct Result {
   std::string message;
   double cpu_s = 0.0;
   double wall_s = 0.0;
+  double simulated_s = 0.0;  ///< the physical time the case covered
   std::vector<std::pair<std::string, double>> metrics;
   std::string result_json = "{}";
 };
