@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <crashsweep/service/host.hpp>
 #include <crashsweep/store/store.hpp>
 
 #include "process.hpp"
@@ -36,14 +37,9 @@ std::string domain(int offset) {
   return std::to_string((base != nullptr ? std::strtol(base, nullptr, 10) : 60L) + offset);
 }
 
-std::string host_name() {
-  char name[256] = {};
-  gethostname(name, sizeof(name) - 1);
-  return name[0] != '\0' ? name : "localhost";
-}
-
+// a worker names itself HOST:PID
 std::string worker_id(const ServiceProcess& worker) {
-  return fmt::format("{}:{}", host_name(), worker.pid());
+  return fmt::format("{}:{}", service::host_name(), worker.pid());
 }
 
 // drops of about 0.3 s of CPU each (a microsecond step), so faults land mid-case
@@ -146,6 +142,22 @@ Pool pool_in(const TempDir& dir, int offset) {
   return {dir.path() / "store.db", dir.path() / "services.log", domain(offset)};
 }
 
+// a case of `job` the store shows handed to `worker`, once there is one (within a minute)
+std::optional<std::int64_t> case_running_on(const Pool& pool, const std::string& job,
+                                            const ServiceProcess& worker) {
+  const std::string id = worker_id(worker);
+  std::optional<std::int64_t> found;
+  wait_for(
+      [&] {
+        for (const auto& row : rows_of(pool.store, job)) {
+          if (row.status == "running" && row.worker == id) found = row.case_index;
+        }
+        return found.has_value();
+      },
+      std::chrono::seconds(60));
+  return found;
+}
+
 TEST(Service, RunSmokeJobPrintsTableAndRerunReusesEveryCase) {
   const TempDir dir;
   const auto store = dir.path() / "store.db";
@@ -245,17 +257,8 @@ TEST(Service, WorkerKilledMidCaseLosesNoCase) {
   ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
 
   // kill the first worker while the store says it is running a case
-  const std::string victim_id = worker_id(victim);
-  std::optional<std::int64_t> killed_case;
-  ASSERT_TRUE(wait_for(
-      [&] {
-        for (const auto& row : rows_of(pool.store, "kill")) {
-          if (row.status == "running" && row.worker == victim_id) killed_case = row.case_index;
-        }
-        return killed_case.has_value();
-      },
-      std::chrono::seconds(60)))
-      << testing::read_text(pool.log);
+  const auto killed_case = case_running_on(pool, "kill", victim);
+  ASSERT_TRUE(killed_case) << testing::read_text(pool.log);
   victim.kill_now();
   const auto killed_at = Clock::now();
   ASSERT_TRUE(wait_for(
@@ -289,17 +292,8 @@ TEST(Service, WorkerFrozenPastItsLivelinessIsReplacedAndItsLateResultIgnored) {
   ServiceProcess other(pool.worker(), pool.log);
   ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
 
-  const std::string frozen_id = worker_id(frozen);
-  std::optional<std::int64_t> frozen_case;
-  ASSERT_TRUE(wait_for(
-      [&] {
-        for (const auto& row : rows_of(pool.store, "freeze")) {
-          if (row.status == "running" && row.worker == frozen_id) frozen_case = row.case_index;
-        }
-        return frozen_case.has_value();
-      },
-      std::chrono::seconds(60)))
-      << testing::read_text(pool.log);
+  const auto frozen_case = case_running_on(pool, "freeze", frozen);
+  ASSERT_TRUE(frozen_case) << testing::read_text(pool.log);
   frozen.signal(SIGSTOP);
   const auto frozen_at = Clock::now();
   ASSERT_TRUE(wait_for(
@@ -348,16 +342,7 @@ TEST(Service, ACaseOutlivingItsLeaseIsAssignedAgain) {
   ServiceProcess stuck(pool.worker(), pool.log);
   ServiceProcess other(pool.worker(), pool.log);
   ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
-  const std::string stuck_id = worker_id(stuck);
-  ASSERT_TRUE(wait_for(
-      [&] {
-        for (const auto& row : rows_of(pool.store, "lease")) {
-          if (row.status == "running" && row.worker == stuck_id) return true;
-        }
-        return false;
-      },
-      std::chrono::seconds(60)))
-      << testing::read_text(pool.log);
+  ASSERT_TRUE(case_running_on(pool, "lease", stuck)) << testing::read_text(pool.log);
   stuck.signal(SIGSTOP);
   std::this_thread::sleep_for(std::chrono::seconds(1));
   stuck.signal(SIGCONT);

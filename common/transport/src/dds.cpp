@@ -106,6 +106,19 @@ void Writer::write(const void* sample) const {
   check(dds_write(entity_.handle(), sample), "dds_write");
 }
 
+namespace {
+
+// the participant of a matched endpoint's data, which it frees
+ParticipantGuid take_participant(dds_builtintopic_endpoint_t* endpoint) {
+  ParticipantGuid guid{};
+  std::copy(std::begin(endpoint->participant_key.v), std::end(endpoint->participant_key.v),
+            guid.begin());
+  dds_builtintopic_free_endpoint(endpoint);
+  return guid;
+}
+
+}  // namespace
+
 std::vector<ParticipantGuid> Writer::reader_participants() const {
   std::vector<dds_instance_handle_t> handles(matched_readers() + 8);
   const dds_return_t count =
@@ -116,12 +129,7 @@ std::vector<ParticipantGuid> Writer::reader_participants() const {
     dds_builtintopic_endpoint_t* endpoint =
         dds_get_matched_subscription_data(entity_.handle(), handles[static_cast<std::size_t>(i)]);
     // a reader that left between the two calls is simply not there any more
-    if (endpoint == nullptr) continue;
-    ParticipantGuid guid{};
-    std::copy(std::begin(endpoint->participant_key.v), std::end(endpoint->participant_key.v),
-              guid.begin());
-    dds_builtintopic_free_endpoint(endpoint);
-    participants.push_back(guid);
+    if (endpoint != nullptr) participants.push_back(take_participant(endpoint));
   }
   return participants;
 }
@@ -142,11 +150,7 @@ ParticipantGuid Reader::writer_participant(dds_instance_handle_t publication) co
   dds_builtintopic_endpoint_t* endpoint =
       dds_get_matched_publication_data(entity_.handle(), publication);
   if (endpoint == nullptr) throw TransportError("dds_get_matched_publication_data: no such writer");
-  ParticipantGuid guid{};
-  std::copy(std::begin(endpoint->participant_key.v), std::end(endpoint->participant_key.v),
-            guid.begin());
-  dds_builtintopic_free_endpoint(endpoint);
-  return guid;
+  return take_participant(endpoint);
 }
 
 WaitSet::WaitSet(const Participant& participant)
