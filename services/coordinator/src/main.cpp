@@ -1,26 +1,12 @@
 // crashsweep-coordinator: hands the cases of submitted jobs to the worker pool and keeps the
 // summary store.
-#include <atomic>
-#include <csignal>
-#include <iostream>
 #include <optional>
 
 #include <CLI/CLI.hpp>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 
-#include <crashsweep/service/dds_config.hpp>
-#include <crashsweep/service/domain.hpp>
+#include <crashsweep/service/service_main.hpp>
 
 #include "coordinator.hpp"
-
-namespace {
-
-std::atomic<bool> stop_requested{false};
-
-void request_stop(int /*signal*/) { stop_requested.store(true); }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"crashsweep-coordinator: runs sweep jobs on a pool of crashsweep-worker processes"};
@@ -34,22 +20,10 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain id (default $CRASHSWEEP_DOMAIN or 0)");
   CLI11_PARSE(app, argc, argv);
 
-  spdlog::set_default_logger(spdlog::stderr_color_st("coordinator"));
-  crashsweep::service::default_to_loopback();
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  try {
-    options.domain = crashsweep::service::domain_or_environment(domain);
-  } catch (const std::invalid_argument& error) {
-    std::cerr << "crashsweep-coordinator: " << error.what() << '\n';
-    return 2;
-  }
-  try {
-    crashsweep::coordinator::Coordinator coordinator(options);
-    coordinator.run(stop_requested);
-  } catch (const std::exception& error) {
-    std::cerr << "crashsweep-coordinator: " << error.what() << '\n';
-    return 3;
-  }
-  return 0;
+  return crashsweep::service::run_service(
+      "coordinator", domain, [&](dds_domainid_t id, const std::atomic<bool>& stop) {
+        options.domain = id;
+        crashsweep::coordinator::Coordinator coordinator(options);
+        coordinator.run(stop);
+      });
 }

@@ -1,26 +1,13 @@
 // crashsweep-worker: one worker of the pool; runs the cases the coordinator assigns to it.
-#include <atomic>
-#include <csignal>
-#include <iostream>
+#include <algorithm>
 #include <optional>
 #include <thread>
 
 #include <CLI/CLI.hpp>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 
-#include <crashsweep/service/dds_config.hpp>
-#include <crashsweep/service/domain.hpp>
+#include <crashsweep/service/service_main.hpp>
 
 #include "worker.hpp"
-
-namespace {
-
-std::atomic<bool> stop_requested{false};
-
-void request_stop(int /*signal*/) { stop_requested.store(true); }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"crashsweep-worker: runs the crash cases a crashsweep coordinator assigns to it"};
@@ -33,22 +20,10 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain id (default $CRASHSWEEP_DOMAIN or 0)");
   CLI11_PARSE(app, argc, argv);
 
-  spdlog::set_default_logger(spdlog::stderr_color_st("worker"));
-  crashsweep::service::default_to_loopback();
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  try {
-    options.domain = crashsweep::service::domain_or_environment(domain);
-  } catch (const std::invalid_argument& error) {
-    std::cerr << "crashsweep-worker: " << error.what() << '\n';
-    return 2;
-  }
-  try {
-    crashsweep::worker::Worker worker(options);
-    worker.run(stop_requested);
-  } catch (const std::exception& error) {
-    std::cerr << "crashsweep-worker: " << error.what() << '\n';
-    return 3;
-  }
-  return 0;
+  return crashsweep::service::run_service("worker", domain,
+                                          [&](dds_domainid_t id, const std::atomic<bool>& stop) {
+                                            options.domain = id;
+                                            crashsweep::worker::Worker worker(options);
+                                            worker.run(stop);
+                                          });
 }
