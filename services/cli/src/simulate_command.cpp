@@ -16,8 +16,8 @@
 #include <crashsweep/sim/contact_table.hpp>
 #include <crashsweep/sim/crash_case.hpp>
 #include <crashsweep/sim/head_drop.hpp>
+#include <crashsweep/sim/model_files.hpp>
 #include <crashsweep/sim/ode_world.hpp>
-#include <crashsweep/sim/vehicle_model.hpp>
 
 #include "cpu_clock.hpp"
 #include "crash_json.hpp"
@@ -104,7 +104,6 @@ sim::CrashCase crash_case(const SimulateOptions& options) {
   crash.contact_damping_nspm = options.contact_damping;
   crash.thorax_contact_damping_nspm = options.thorax_contact_damping;
   sim::require_valid(crash);
-  if (crash.vehicle != "none") (void)sim::load_vehicle(crash.vehicle);
   return crash;
 }
 
@@ -134,10 +133,9 @@ void write_crash_channels(const std::filesystem::path& dir, const sim::CrashResu
 
 nlohmann::ordered_json simulate_crash(const SimulateOptions& options, sim::CrashCase& crash) {
   crash = crash_case(options);
-  const auto dir = sim::model_data_dir();
-  const sim::BodyModel body = sim::BodyModel::load(dir / "body_50th_male.toml");
-  const sim::ContactTable contacts = sim::ContactTable::load(dir / "contact_laws.toml");
-  const sim::PtwModel ptw = sim::PtwModel::load(dir / "ptw_sport.toml");
+  const sim::BodyModel& body = sim::body_model_file();
+  const sim::ContactTable& contacts = sim::contact_laws_file();
+  const sim::PtwModel& ptw = sim::sport_ptw_file();
   const double cpu_start = thread_cpu_s();
   const sim::CrashResult run = sim::run_crash(crash, body, contacts, ptw);
   nlohmann::ordered_json result = crash_case_json(crash);
@@ -163,8 +161,7 @@ nlohmann::ordered_json simulate(const SimulateOptions& options) {
     throw std::invalid_argument(fmt::format("unknown scenario '{}'", options.scenario));
   }
   const sim::HeadDropCase drop = drop_case(options);
-  const sim::ContactTable contacts =
-      sim::ContactTable::load(sim::model_data_dir() / "contact_laws.toml");
+  const sim::ContactTable& contacts = sim::contact_laws_file();
 
   const double cpu_start = thread_cpu_s();
   const sim::HeadDropResult run = sim::run_head_drop(drop, contacts);
