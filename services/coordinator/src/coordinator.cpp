@@ -196,6 +196,7 @@ void Coordinator::take_worker_status() {
       else
         spdlog::info("worker {} joined with {} slot(s)", status.id, status.slots);
       worker.in_flight = 0;
+      worker.reachable = false;
     }
     worker.alive = true;
     worker.info = std::move(status);
@@ -207,6 +208,7 @@ void Coordinator::lose_worker(const std::string& id, const char* why) {
   const auto found = workers_.find(id);
   if (found == workers_.end() || !found->second.alive) return;
   found->second.alive = false;
+  found->second.reachable = false;
   found->second.in_flight = 0;
   std::size_t requeued = 0;
   for (auto& [name, job] : jobs_) {
@@ -342,13 +344,24 @@ void Coordinator::assign() {
                                    [](const auto& entry) { return !entry.second.queue.empty(); });
   if (!waiting) return;
   // a worker gets cases only once its reader is matched to our writer: a sample written before
-  // that would be lost to it (the lease would catch it, late)
-  const auto matched = assignment_writer_.reader_participants();
+  // that would be lost to it (the lease would catch it, late). Matched, it stays so until it
+  // goes, so the writer's matches are looked up only while some worker still waits for one.
+  const auto candidate = [this](const KnownWorker& worker) {
+    return worker.alive && worker.identified && worker.info.model_version == model_version_;
+  };
+  if (std::any_of(workers_.begin(), workers_.end(), [&](const auto& entry) {
+        return candidate(entry.second) && !entry.second.reachable;
+      })) {
+    const auto matched = assignment_writer_.reader_participants();
+    for (auto& [id, worker] : workers_) {
+      if (candidate(worker) && !worker.reachable)
+        worker.reachable =
+            std::find(matched.begin(), matched.end(), worker.participant) != matched.end();
+    }
+  }
   std::vector<KnownWorker*> eligible;
   for (auto& [id, worker] : workers_) {
-    if (worker.alive && worker.info.model_version == model_version_ &&
-        std::find(matched.begin(), matched.end(), worker.participant) != matched.end())
-      eligible.push_back(&worker);
+    if (candidate(worker) && worker.reachable) eligible.push_back(&worker);
   }
   std::vector<store::Handout> handouts;
   std::vector<service::Assignment> assignments;

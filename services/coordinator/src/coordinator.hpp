@@ -73,6 +73,7 @@ class Coordinator {
     service::WorkerInfo info;
     transport::ParticipantGuid participant{};
     bool identified = false;  // participant known (looked up from its writer)
+    bool reachable = false;   // its assignment reader is matched to our writer
     bool alive = true;
     std::uint32_t in_flight = 0;
   };
