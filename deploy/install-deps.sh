@@ -20,6 +20,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # the JUnit reports validated against their schema (xmllint)
   libxml2-utils
+  # crashsweep report: three.js for its 3-D replay (built into the program), and the browser
+  # that tests the pages (headless Chromium driven through chromedriver)
+  libjs-three chromium chromium-driver
   # style checks; a compiler cache for repeated builds
   clang-format clang-tidy ccache
   # scripts (run-clang-tidy, the thesis comparison)

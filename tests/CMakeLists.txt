@@ -39,12 +39,13 @@ add_executable(crashsweep_unit_tests
   unit/store_test.cpp
   unit/query_test.cpp
   unit/scheduler_test.cpp
-  unit/model_version_test.cpp)
+  unit/model_version_test.cpp
+  unit/report_test.cpp)
 # the window helper is private to the criteria library; its test reaches in
 target_include_directories(crashsweep_unit_tests PRIVATE support ${PROJECT_SOURCE_DIR}/common/criteria/src)
 # the crash tests run fewer random cases under the sanitizers (each case is far slower there)
 target_compile_definitions(crashsweep_unit_tests PRIVATE $<$<BOOL:${CRASHSWEEP_SANITIZE}>:CRASHSWEEP_SANITIZED_BUILD>)
-target_link_libraries(crashsweep_unit_tests PRIVATE crashsweep_test_paths crashsweep_criteria crashsweep_channels crashsweep_sim crashsweep_planar crashsweep_study crashsweep_store crashsweep_scheduler crashsweep_service crashsweep_service_commands nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main)
+target_link_libraries(crashsweep_unit_tests PRIVATE crashsweep_test_paths crashsweep_criteria crashsweep_channels crashsweep_sim crashsweep_planar crashsweep_study crashsweep_store crashsweep_scheduler crashsweep_service crashsweep_service_commands crashsweep_report nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main)
 crashsweep_apply_warnings(crashsweep_unit_tests)
 gtest_discover_tests(crashsweep_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
@@ -104,3 +105,11 @@ add_test(NAME ci.regression
   COMMAND bash -c "rm -rf \"$1\" && bash \"$0/deploy/ci/regression.sh\" --binary \"$2\" --out \"$1\" --domain 78 && xmllint --noout --schema \"$0/tests/data/junit.xsd\" \"$1/run.xml\" \"$1/diff.xml\""
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ci-regression $<TARGET_FILE:crashsweep>)
 set_tests_properties(ci.regression PROPERTIES LABELS integration)
+
+# crashsweep report opened in headless Chromium from file:// (a sweep and an ensemble run for
+# real on domain 81), a tampered store's mismatch reported, bad options refused; the screenshots
+# stay under the build tree (report-browser/screenshots*)
+add_test(NAME report.browser
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/browser/report_test.sh $<TARGET_FILE:crashsweep>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report-browser 81)
+set_tests_properties(report.browser PROPERTIES LABELS integration)

@@ -1,6 +1,6 @@
 # the crashsweep command; its commands are a library so tests can call them in-process
 add_library(crashsweep_cli_commands STATIC src/criteria_command.cpp src/crash_table.cpp src/simulate_command.cpp src/parameters_command.cpp
-  src/ride_command.cpp src/svg_plot.cpp src/channel_source.cpp src/compare_command.cpp)
+  src/ride_command.cpp src/svg_plot.cpp src/channel_source.cpp src/compare_command.cpp src/markup_text.cpp)
 target_include_directories(crashsweep_cli_commands PUBLIC src)
 target_link_libraries(crashsweep_cli_commands
   PUBLIC crashsweep_runner crashsweep_channels crashsweep_criteria crashsweep_study CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -21,12 +21,38 @@ set_source_files_properties(src/local_pool.cpp PROPERTIES COMPILE_DEFINITIONS
 target_link_libraries(crashsweep_service_commands
   PUBLIC crashsweep_service crashsweep_store crashsweep_study crashsweep_process
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE crashsweep_runner crashsweep_criteria crashsweep_idl crashsweep_datafile fmt::fmt)
+  PRIVATE crashsweep_cli_commands crashsweep_runner crashsweep_criteria crashsweep_idl crashsweep_datafile fmt::fmt)
 crashsweep_apply_warnings(crashsweep_service_commands)
 crashsweep_apply_warnings(crashsweep_cli_commands)
 
+# `crashsweep report`: the job's static site. Its script, styles and three.js (Debian's
+# libjs-three) are built into the program, so that an installed crashsweep needs none of them
+find_file(CRASHSWEEP_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
+find_file(CRASHSWEEP_THREE_COPYRIGHT copyright PATHS /usr/share/doc/libjs-three NO_DEFAULT_PATH REQUIRED)
+set(report_assets ${PROJECT_SOURCE_DIR}/services/cli/report/report.js
+  ${PROJECT_SOURCE_DIR}/services/cli/report/report.css ${CRASHSWEEP_THREE_JS} ${CRASHSWEEP_THREE_COPYRIGHT})
+list(JOIN report_assets "|" report_asset_files)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.hpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.hpp
+    -DNAMESPACE=crashsweep::cli "-DNAMES=kReportJs|kReportCss|kThreeJs|kThreeCopyright"
+    "-DFILES=${report_asset_files}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${report_assets} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding the report's script, styles and three.js" VERBATIM)
+add_library(crashsweep_report STATIC src/report/report_command.cpp src/report/job_page.cpp
+  src/report/case_page.cpp src/report/report_case.cpp src/report/key_frames.cpp
+  src/report/output_file.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.hpp)
+target_include_directories(crashsweep_report PUBLIC src/report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# the embedded files are longer than the 64 KiB literal ISO C++ promises; GCC takes any length
+set_source_files_properties(src/report/report_command.cpp PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
+target_link_libraries(crashsweep_report
+  PUBLIC crashsweep_runner crashsweep_store crashsweep_criteria
+  PRIVATE crashsweep_cli_commands crashsweep_service crashsweep_process crashsweep_study
+    crashsweep_datafile nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen)
+crashsweep_apply_warnings(crashsweep_report)
+
 add_executable(crashsweep src/main.cpp)
-target_link_libraries(crashsweep PRIVATE crashsweep_cli_commands crashsweep_service_commands CLI11::CLI11)
+target_link_libraries(crashsweep PRIVATE crashsweep_cli_commands crashsweep_service_commands crashsweep_report CLI11::CLI11)
 # `crashsweep run` starts these
 add_dependencies(crashsweep crashsweep-coordinator crashsweep-worker)
 crashsweep_apply_warnings(crashsweep)

@@ -309,6 +309,61 @@ TEST(CrashCase, TwoRunsAreBitIdentical) {
   EXPECT_EQ(first.main_impact->head.hic15.value, second.main_impact->head.hic15.value);
 }
 
+TEST(CrashCase, RecordingThePosesChangesNothingAndFollowsTheBodies) {
+  CrashCase crash;
+  crash.duration_s = 0.6;
+  crash.coarse_step_factor = 10;  // frames must land on every interval even across coarse steps
+  const CrashResult plain = run(crash);
+  PoseRecording recording;
+  recording.interval_s = 0.005;  // 200 frames per simulated second
+  const CrashResult recorded = run_crash(crash, models().body, models().laws, models().ptw,
+                                         scene_constants_file(), &recording);
+  for (std::size_t i = 0; i < plain.sensors.channels.size(); ++i)
+    EXPECT_EQ(plain.sensors.channels[i].values, recorded.sensors.channels[i].values);
+  ASSERT_TRUE(recorded.main_impact.has_value());
+  EXPECT_EQ(plain.main_impact->head.hic15.value, recorded.main_impact->head.hic15.value);
+
+  // a frame at the start, one per interval (within a coarse step's lateness), one at the end
+  ASSERT_GE(recording.frame_count(), 2U);
+  EXPECT_EQ(recording.times_s.front(), 0.0);
+  EXPECT_NEAR(recording.times_s.back(), recorded.simulated_s, 1e-12);
+  for (std::size_t f = 1; f < recording.frame_count(); ++f) {
+    EXPECT_GT(recording.times_s[f], recording.times_s[f - 1]);
+    EXPECT_LE(recording.times_s[f] - recording.times_s[f - 1],
+              recording.interval_s + crash.coarse_step_factor * crash.step_s + 1e-9);
+  }
+  EXPECT_GE(static_cast<double>(recording.frame_count()), 200.0 * recorded.simulated_s);
+  EXPECT_EQ(recording.poses.size(), 7 * recording.shapes.size() * recording.frame_count());
+
+  // the rider's 15 segments (the head as its helmet), the motorcycle and the vehicle, each in
+  // its group
+  const auto count = [&](const char* group) {
+    return std::count_if(recording.shapes.begin(), recording.shapes.end(),
+                         [&](const RecordedShape& s) { return s.group == group; });
+  };
+  EXPECT_EQ(count("body"), 14);
+  EXPECT_EQ(count("helmet"), 1);
+  EXPECT_GT(count("ptw"), 3);
+  EXPECT_GT(count("vehicle"), 3);
+  // unit quaternions; the motorcycle's shapes move forward at its speed before the impact
+  const std::size_t shapes = recording.shapes.size();
+  for (std::size_t f = 0; f < recording.frame_count(); ++f) {
+    for (std::size_t s = 0; s < shapes; ++s) {
+      const double* q = &recording.poses[(f * shapes + s) * 7 + 3];
+      EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-9);
+    }
+  }
+  const auto ptw_shape = static_cast<std::size_t>(
+      std::find_if(recording.shapes.begin(), recording.shapes.end(),
+                   [](const RecordedShape& s) { return s.group == "ptw"; }) -
+      recording.shapes.begin());
+  const std::size_t early = 10;  // 50 ms, before anything touches the vehicle
+  ASSERT_LT(recording.times_s[early], *recorded.first_vehicle_contact_s);
+  const double moved_m =
+      recording.poses[(early * shapes + ptw_shape) * 7] - recording.poses[ptw_shape * 7];
+  EXPECT_NEAR(moved_m / recording.times_s[early], crash.ptw_kph / 3.6, 0.02 * crash.ptw_kph / 3.6);
+}
+
 TEST(CrashCase, HalvingTheStepChangesTheMainImpactHicByUnderFivePercent) {
   CrashCase crash;
   crash.duration_s = 0.55;

@@ -131,8 +131,13 @@ void run_crash_case(const Models& models, const std::string& scenario,
                     const study::CaseParameters& parameters, const RunOptions& options,
                     CaseRun& run) {
   const sim::CrashCase crash = crash_case_of(scenario, parameters);
-  const sim::CrashResult result =
-      sim::run_crash(crash, models.body(), models.contacts(), models.ptw());
+  std::optional<sim::PoseRecording> poses;
+  if (options.keep_history) {
+    poses.emplace();
+    poses->interval_s = options.replay_interval_s;
+  }
+  sim::CrashResult result = sim::run_crash(crash, models.body(), models.contacts(), models.ptw(),
+                                           sim::scene_constants_file(), poses ? &*poses : nullptr);
   study::CaseMetrics& metrics = run.outcome.metrics;
   using M = study::CaseMetrics;
   if (result.main_impact)
@@ -157,6 +162,10 @@ void run_crash_case(const Models& models, const std::string& scenario,
       channels::write_iso_mme(options.channels_dir, crash_iso_mme(result, options.channels_test));
     else
       write_crash_channels(options.channels_dir, result);
+  }
+  if (options.keep_history) {
+    run.crash_result = std::move(result);
+    run.poses = std::move(poses);
   }
 }
 
@@ -184,6 +193,7 @@ void run_drop_case(const Models& models, const std::string& scenario,
     else
       write_drop_channels(options.channels_dir, result);
   }
+  if (options.keep_history) run.impact = ImpactHistory{result.sensors, result.head};
 }
 
 void run_headform_case(const Models& models, const study::CaseParameters& parameters,
@@ -216,6 +226,7 @@ void run_headform_case(const Models& models, const study::CaseParameters& parame
                                   {"ax", "ay", "az"}, result.sensors.select({"ax", "ay", "az"}));
     }
   }
+  if (options.keep_history) run.impact = ImpactHistory{result.sensors, result.head};
 }
 
 void run_ride_case(const Models& models, const study::CaseParameters& parameters,

@@ -122,9 +122,12 @@ class CrashScene {
  public:
   CrashScene(const CrashCase& crash, const BodyModel& body_model, const ContactTable& laws,
              const PtwModel& ptw_model, const SceneConstants& scene);
-  CrashResult run();
+  CrashResult run(PoseRecording* recording);
 
  private:
+  void describe_shapes(PoseRecording& recording) const;
+  static void record_frame(PoseRecording& recording, const std::vector<ContactShape>& shapes,
+                           double time_s);
   void build_vehicle();
   void build_motorcycle();
   void seat_rider();
@@ -571,7 +574,56 @@ std::string CrashScene::non_finite_body() const {
   return {};
 }
 
-CrashResult CrashScene::run() {
+void CrashScene::describe_shapes(PoseRecording& recording) const {
+  for (const ContactShape& shape : penalty_->shapes()) {
+    const int geom_class = dGeomGetClass(shape.geom);
+    if (geom_class == dPlaneClass) continue;  // the road: z = 0
+    RecordedShape recorded;
+    recorded.name = shape.name;
+    if (shape.body == vehicle_)
+      recorded.group = "vehicle";
+    else if (ptw_ && (shape.body == ptw_->frame || shape.body == ptw_->fork ||
+                      shape.body == ptw_->rear_wheel || shape.body == ptw_->front_wheel))
+      recorded.group = "ptw";
+    else
+      recorded.group = shape.name == "helmet" ? "helmet" : "body";
+    if (geom_class == dBoxClass) {
+      dVector3 lengths;
+      dGeomBoxGetLengths(shape.geom, lengths);
+      recorded.kind = RecordedShape::Kind::kBox;
+      recorded.size_m = Eigen::Vector3d(lengths[0], lengths[1], lengths[2]);
+    } else if (geom_class == dCapsuleClass) {
+      dReal radius = 0.0;
+      dReal length = 0.0;
+      dGeomCapsuleGetParams(shape.geom, &radius, &length);
+      recorded.kind = RecordedShape::Kind::kCapsule;
+      recorded.size_m = Eigen::Vector3d(radius, length, 0.0);
+    } else if (geom_class == dSphereClass) {
+      recorded.kind = RecordedShape::Kind::kSphere;
+      recorded.size_m = Eigen::Vector3d(dGeomSphereGetRadius(shape.geom), 0.0, 0.0);
+    } else {
+      throw std::logic_error(
+          fmt::format("shape {} has a geometry a replay cannot draw", shape.name));
+    }
+    recording.shapes.push_back(std::move(recorded));
+  }
+}
+
+void CrashScene::record_frame(PoseRecording& recording, const std::vector<ContactShape>& shapes,
+                              double time_s) {
+  recording.times_s.push_back(time_s);
+  for (const ContactShape& shape : shapes) {
+    if (dGeomGetClass(shape.geom) == dPlaneClass) continue;
+    const dReal* position = dGeomGetPosition(shape.geom);
+    dQuaternion rotation;
+    dGeomGetQuaternion(shape.geom, rotation);
+    recording.poses.insert(recording.poses.end(),
+                           {position[0], position[1], position[2], rotation[0], rotation[1],
+                            rotation[2], rotation[3]});
+  }
+}
+
+CrashResult CrashScene::run(PoseRecording* recording) {
   const double fine_s = crash_.step_s;
   const auto total_samples = static_cast<std::size_t>(std::ceil(crash_.duration_s / fine_s - 1e-9));
   const auto coarse = static_cast<std::size_t>(crash_.coarse_step_factor);
@@ -591,6 +643,13 @@ CrashResult CrashScene::run() {
   penalty_->refresh_bounds();
   penalty_->set_coarse_step(fine_s * static_cast<double>(coarse));
   body_->set_stop_horizon(2.0 * fine_s * static_cast<double>(coarse));
+  // a replay's frames: the first now, then one at each interval the steps reach
+  double next_frame_s = 0.0;
+  if (recording != nullptr) {
+    describe_shapes(*recording);
+    record_frame(*recording, penalty_->shapes(), 0.0);
+    next_frame_s = recording->interval_s;
+  }
 
   while (sample < total_samples) {
     const double time_s = static_cast<double>(sample) * fine_s;
@@ -621,6 +680,11 @@ CrashResult CrashScene::run() {
     sample += samples;
     ++result.steps;
     if (samples == 1) ++result.fine_steps;
+    if (recording != nullptr && static_cast<double>(sample) * fine_s + 1e-12 >= next_frame_s) {
+      record_frame(*recording, penalty_->shapes(), static_cast<double>(sample) * fine_s);
+      while (next_frame_s <= static_cast<double>(sample) * fine_s + 1e-12)
+        next_frame_s += recording->interval_s;
+    }
     check_grips(time_s + step_s);
     // the rider leaves over the bars: the pelvis ahead of the bar and above it, in the frame's
     // coordinates (they pitch with the motorcycle)
@@ -680,6 +744,9 @@ CrashResult CrashScene::run() {
   }
 
   result.simulated_s = static_cast<double>(sample) * fine_s;
+  // the last frame where the run ended (a divergence or a rest between two frames)
+  if (recording != nullptr && recording->times_s.back() < result.simulated_s)
+    record_frame(*recording, penalty_->shapes(), result.simulated_s);
   result.sensors = sensors.take();
   result.sensors.truncate(sample);
   result.contacts = penalty_->log();
@@ -749,10 +816,18 @@ void require_valid(const CrashCase& crash) {
 }
 
 CrashResult run_crash(const CrashCase& crash, const BodyModel& body, const ContactTable& contacts,
-                      const PtwModel& ptw, const SceneConstants& scene_constants) {
+                      const PtwModel& ptw, const SceneConstants& scene_constants,
+                      PoseRecording* recording) {
   require_valid(crash);
   CrashScene scene(crash, body, contacts, ptw, scene_constants);
-  return scene.run();
+  if (recording != nullptr) {
+    recording->shapes.clear();
+    recording->times_s.clear();
+    recording->poses.clear();
+    if (!(recording->interval_s > 0.0))
+      throw std::invalid_argument("a pose recording's interval must be positive");
+  }
+  return scene.run(recording);
 }
 
 }  // namespace crashsweep::sim

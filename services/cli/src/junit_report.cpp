@@ -6,35 +6,10 @@
 
 #include <fmt/format.h>
 
+#include "markup_text.hpp"
+
 namespace crashsweep::cli {
 namespace {
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // XML 1.0 has no control characters but tab and line ends
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n' || c == '\r') out += c;
-    }
-  }
-  return out;
-}
 
 std::string case_name(const std::map<std::string, std::string>& parameters,
                       const std::vector<std::string>& keys) {
@@ -59,17 +34,18 @@ std::string junit_xml(const std::string& suite, const std::vector<JunitCase>& ca
   xml += fmt::format(
       "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"0\" skipped=\"0\" "
       "time=\"{:.3f}\">\n",
-      escaped(suite), cases.size(), failures, total_s);
+      markup_escaped(suite), cases.size(), failures, total_s);
   for (const auto& c : cases) {
     xml += fmt::format("    <testcase name=\"{}\" classname=\"crashsweep.{}\" time=\"{:.3f}\"",
-                       escaped(c.name), escaped(suite), c.time_s);
+                       markup_escaped(c.name), markup_escaped(suite), c.time_s);
     if (!c.failure_type) {
       xml += "/>\n";
       continue;
     }
     xml +=
         fmt::format(">\n      <failure message=\"{}\" type=\"{}\">{}</failure>\n    </testcase>\n",
-                    escaped(c.failure_message), escaped(*c.failure_type), escaped(c.failure_text));
+                    markup_escaped(c.failure_message), markup_escaped(*c.failure_type),
+                    markup_escaped(c.failure_text));
   }
   xml += "  </testsuite>\n</testsuites>\n";
   return xml;

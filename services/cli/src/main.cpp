@@ -17,6 +17,7 @@
 #include "export_command.hpp"
 #include "parameters_command.hpp"
 #include "query_command.hpp"
+#include "report_command.hpp"
 #include "ride_command.hpp"
 #include "sensitivity_command.hpp"
 #include "service_commands.hpp"
@@ -123,6 +124,29 @@ int main(int argc, char** argv) {
   export_command->add_option("--iso-mme", export_options.iso_mme_dir,
                              "write an ISO-MME test <job>_<case> here");
   export_command->add_option("--csv", export_options.csv_dir, "write the CSV channel files here");
+
+  // crashsweep report --out DIR
+  ReportOptions report;
+  CLI::App* report_command = app.add_subcommand(
+      "report",
+      "Write a job's static HTML report: heat maps, the table, and for the chosen cases their "
+      "traces, contacts and 3-D replay (rerun in-process and checked against the store)");
+  report_command->add_option("--store", report.store, "SQLite summary store")
+      ->capture_default_str();
+  report_command->add_option("--job", report.job, "job name or id (default: the latest)");
+  report_command->add_option("--out", report.out, "folder to write index.html and its files in")
+      ->required();
+  report_command
+      ->add_option("--cases", report.cases,
+                   "cases with a page: all, worst:N (by --metric) or numbers 3,7,12")
+      ->capture_default_str();
+  report_command->add_option("--metric", report.metric, "what the heat map shows first")
+      ->capture_default_str();
+  report_command->add_option("--bands", report.bands, "colour bands of HIC and peak g")
+      ->check(CLI::IsMember({"table-7-1", "fmvss-208", "ece-r22-05", "euro-ncap", "gtr-9"}))
+      ->capture_default_str();
+  report_command->add_option("--threads", report.threads,
+                             "reruns at a time (default: the CPUs this process may use)");
 
   // crashsweep diff --baseline OLD
   DiffOptions diff;
@@ -302,6 +326,10 @@ int main(int argc, char** argv) {
   if (compare_command->parsed()) return run_compare(compare, std::cout, std::cerr);
   if (diff_command->parsed()) return run_diff(diff, std::cout, std::cerr);
   if (export_command->parsed()) return run_export(export_options, std::cout, std::cerr);
+  if (report_command->parsed()) {
+    report.progress = isatty(STDERR_FILENO) != 0;
+    return run_report(report, std::cout, std::cerr);
+  }
   if (simulate_command->parsed()) return run_simulate(simulate, std::cout, std::cerr);
   if (parameters_command->parsed())
     return run_parameters(parameters_scenario, parameters_markdown, std::cout, std::cerr);

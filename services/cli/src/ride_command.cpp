@@ -37,8 +37,10 @@ std::string settings_table(const planar::RideSettings& settings, const planar::M
   return text;
 }
 
-void write_outputs(const std::filesystem::path& dir, const planar::RideModel& model,
-                   const planar::RideResult& ride, const Eigen::VectorXd& settled) {
+}  // namespace
+
+void write_ride_files(const std::filesystem::path& dir, const planar::RideModel& model,
+                      const planar::RideResult& ride, const Eigen::VectorXd& settled) {
   std::filesystem::create_directories(dir);
   std::ofstream csv(dir / "ride.csv");
   csv << "time";
@@ -88,8 +90,6 @@ void write_outputs(const std::filesystem::path& dir, const planar::RideModel& mo
                  {{"head", series[7]}});
 }
 
-}  // namespace
-
 RideRun ride(const RideOptions& options) {
   study::GivenParameters given;
   given["method"] = options.method;
@@ -111,8 +111,8 @@ RideRun ride(const RideOptions& options) {
   result.summary = run.result;
   result.settings = settings_table(settings, run.ride->manoeuvre, options.method);
   if (!options.out_dir.empty())
-    write_outputs(options.out_dir, runner::Models::from_data_files().ride(), run.ride->result,
-                  run.ride->settled);
+    write_ride_files(options.out_dir, runner::Models::from_data_files().ride(), run.ride->result,
+                     run.ride->settled);
   return result;
 }
 

@@ -5,7 +5,11 @@
 #include <optional>
 #include <string>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
+
+#include <crashsweep/planar/ride_model.hpp>
+#include <crashsweep/planar/ride_simulation.hpp>
 
 namespace crashsweep::cli {
 
@@ -31,6 +35,12 @@ struct RideRun {
 /// given. Throws std::invalid_argument for bad options or a bad manoeuvre or model file,
 /// std::runtime_error if the ride could not run.
 RideRun ride(const RideOptions& options);
+
+/// Writes `dir`/ride.csv (time, then x, y, θ, their rates and accelerations of the frame, trunk
+/// and head) and the six plots of thesis Figures A2-A7 as SVG, about the `settled` position.
+/// Throws std::runtime_error if a file cannot be written.
+void write_ride_files(const std::filesystem::path& dir, const planar::RideModel& model,
+                      const planar::RideResult& ride, const Eigen::VectorXd& settled);
 
 /// Runs the command; returns the exit code (0 ok, 1 the integration failed, 2 invalid input).
 int run_ride_command(const RideOptions& options, std::ostream& out, std::ostream& err);

@@ -27,6 +27,18 @@ struct RunOptions {
   std::string channels_test = "crashsweep";
   /// Rides: the manoeuvre file (empty: thesis A1.4.1).
   std::filesystem::path manoeuvre;
+  /// Keep what the case produced beyond its summary (CaseRun::crash_result, poses, impact): what
+  /// a report draws. Only read from the run: the outcome is the same bit for bit.
+  bool keep_history = false;
+  /// Crashes with keep_history: the replay's frame interval, s.
+  double replay_interval_s = 0.004;
+};
+
+/// A drop's or headform test's head channels and criteria (RunOptions::keep_history).
+struct ImpactHistory {
+  criteria::ChannelSet
+      sensors;  ///< the head's channels as the case sampled them (ax, ay, az: m/s²)
+  std::optional<criteria::HeadChannelCriteria> head;
 };
 
 /// A ride's full history, for the files `crashsweep ride --out` writes.
@@ -46,6 +58,11 @@ struct CaseRun {
   nlohmann::ordered_json result;
   std::optional<sim::CrashCase> crash;  ///< crashes: the case as it ran
   std::optional<RideRun> ride;          ///< rides: the history
+  /// With RunOptions::keep_history: a crash's whole result (sensors, contacts, phases) and its
+  /// poses; a drop's or headform test's head channels.
+  std::optional<sim::CrashResult> crash_result;
+  std::optional<sim::PoseRecording> poses;
+  std::optional<ImpactHistory> impact;
 };
 
 /// Runs one case of `scenario` ("ptw-frontal", "pedestrian", "head-drop", "helmet-drop", "ride")

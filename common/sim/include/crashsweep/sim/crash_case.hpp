@@ -15,6 +15,7 @@
 #include <crashsweep/sim/contact_table.hpp>
 #include <crashsweep/sim/model_files.hpp>
 #include <crashsweep/sim/penalty_contacts.hpp>
+#include <crashsweep/sim/pose_recording.hpp>
 #include <crashsweep/sim/ptw_model.hpp>
 #include <crashsweep/sim/scene_constants.hpp>
 
@@ -140,8 +141,10 @@ struct CrashResult {
 /// "diverged" with a message naming bodies and time. Throws std::invalid_argument for an invalid
 /// case or an unknown vehicle, DataFileError for a bad vehicle file, std::out_of_range for a
 /// missing contact law, std::logic_error if the scene starts with parts overlapping (a model-data
-/// error).
+/// error). With `recording`, every shape's pose at its interval too (for a replay); recording
+/// only reads the scene, so the result is the same bit for bit.
 CrashResult run_crash(const CrashCase& crash, const BodyModel& body, const ContactTable& contacts,
-                      const PtwModel& ptw, const SceneConstants& scene = scene_constants_file());
+                      const PtwModel& ptw, const SceneConstants& scene = scene_constants_file(),
+                      PoseRecording* recording = nullptr);
 
 }  // namespace crashsweep::sim

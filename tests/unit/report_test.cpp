@@ -1,0 +1,80 @@
+// The report's pieces that need no browser: key frames, escaping, the rerun check.
+#include <regex>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "key_frames.hpp"
+#include "markup_text.hpp"
+#include "report_case.hpp"
+
+namespace crashsweep::cli {
+namespace {
+
+// one 1 m cube at the origin, unturned, in one frame
+sim::PoseRecording one_cube() {
+  sim::PoseRecording recording;
+  recording.shapes.push_back({"block", "body", sim::RecordedShape::Kind::kBox, {1.0, 1.0, 1.0}});
+  recording.times_s = {0.0};
+  recording.poses = {0.0, 0.0, 0.5, 1.0, 0.0, 0.0, 0.0};
+  return recording;
+}
+
+TEST(KeyFrames, ACubeSeenFromTheSideIsASquareAsWideAsTheScaleBar) {
+  const std::string svg = key_frames_svg(one_cube(), {{"start", 0.0}}, KeyView::kSide);
+  std::smatch polygon;
+  ASSERT_TRUE(std::regex_search(svg, polygon, std::regex("<polygon points=\"([^\"]+)\"")));
+  // four corners (the hull of the eight projected ones)
+  const std::string points = polygon[1];
+  EXPECT_EQ(std::count(points.begin(), points.end(), ','), 4);
+  double low = 1e9;
+  double high = -1e9;
+  std::regex pair("([-0-9.]+),([-0-9.]+)");
+  for (auto it = std::sregex_iterator(points.begin(), points.end(), pair);
+       it != std::sregex_iterator(); ++it) {
+    low = std::min(low, std::stod((*it)[1]));
+    high = std::max(high, std::stod((*it)[1]));
+  }
+  std::smatch bar;
+  ASSERT_TRUE(std::regex_search(svg, bar,
+                                std::regex("<line x1=\"([-0-9.]+)\" x2=\"([-0-9.]+)\" "
+                                           "y1=\"([-0-9.]+)\" y2=\"\\3\" stroke=\"#000\"")));
+  EXPECT_NEAR(high - low, std::stod(bar[2]) - std::stod(bar[1]), 0.2);
+  // the road's line at z = 0 is the cube's bottom edge
+  EXPECT_NE(svg.find("stroke=\"#555\""), std::string::npos);
+}
+
+TEST(KeyFrames, NothingToDrawIsRefused) {
+  EXPECT_THROW(key_frames_svg(sim::PoseRecording{}, {{"start", 0.0}}, KeyView::kTop),
+               std::invalid_argument);
+  EXPECT_THROW(key_frames_svg(one_cube(), {}, KeyView::kTop), std::invalid_argument);
+}
+
+TEST(HtmlText, EscapesMarkupAndKeepsScriptsClosed) {
+  EXPECT_EQ(markup_escaped("<a href=\"x\">&'</a>"),
+            "&lt;a href=&quot;x&quot;&gt;&amp;&#39;&lt;/a&gt;");
+  const std::string json = script_json(nlohmann::ordered_json{{"name", "</script><b>"}});
+  EXPECT_EQ(json.find("</"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(json)["name"], "</script><b>");
+}
+
+TEST(RerunCheck, AnyMetricOrStatusThatMovesIsADifference) {
+  store::CaseRow stored;
+  stored.status = "ok";
+  stored.metrics.hic15_main = 1667.25;
+  runner::CaseRun rerun;
+  rerun.outcome.metrics.hic15_main = 1667.25;
+  EXPECT_TRUE(rerun_differences(stored, rerun).empty());
+  rerun.outcome.metrics.hic15_main = std::nextafter(1667.25, 2000.0);
+  rerun.outcome.metrics.peak_g_main = 200.0;
+  rerun.outcome.status = study::CaseStatus::kDiverged;
+  const auto differences = rerun_differences(stored, rerun);
+  ASSERT_EQ(differences.size(), 3U);
+  EXPECT_EQ(differences[0], "status: stored ok, rerun diverged");
+  EXPECT_TRUE(differences[1].starts_with("hic15_main: stored 1667.25, rerun 1667.25000000000"));
+  EXPECT_EQ(differences[2], "peak_g_main: stored none, rerun 200");
+  EXPECT_EQ(case_page_path(7), "cases/case-0007.html");
+}
+
+}  // namespace
+}  // namespace crashsweep::cli
