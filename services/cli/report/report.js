@@ -395,10 +395,13 @@
     svgElement("text", { x: 12, y: margin.top + plotHeight / 2, "text-anchor": "middle",
                          transform: "rotate(-90 12 " + (margin.top + plotHeight / 2) + ")" }, svg)
         .textContent = trace.unit;
-    (trace.limits || []).forEach(function (l) {
+    (trace.limits || []).forEach(function (l, i) {
       svgElement("line", { x1: margin.left, x2: margin.left + plotWidth, y1: py(l.value), y2: py(l.value),
                            stroke: "#c0392b", "stroke-dasharray": "5,3" }, svg);
-      svgElement("text", { x: margin.left + plotWidth - 2, y: py(l.value) - 3, "text-anchor": "end",
+      // labels at the right and the middle in turn: limits close together stay readable
+      var right = i % 2 === 0;
+      svgElement("text", { x: right ? margin.left + plotWidth - 2 : margin.left + plotWidth * 0.55,
+                           y: py(l.value) + (l.value >= 0 ? -3 : 10), "text-anchor": "end",
                            fill: "#c0392b", "font-size": "10" }, svg).textContent = l.label;
     });
     var colours = ["#1f4e9c", "#d35400", "#27ae60", "#8e44ad", "#7f8c8d"];
