@@ -464,6 +464,69 @@ TEST(Service, WorkerKilledMidCaseLosesNoCase) {
   EXPECT_EQ(log.find("lease expired"), std::string::npos) << log;
 }
 
+TEST(Service, APoisonCaseFailsAfterItsThirdLostWorkerAndThePoolSurvives) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 20);
+  const int cases = 4;
+  const std::int64_t poison = 1;
+  const auto job = dir.write("poison.toml", slow_job("poison", cases));
+  std::vector<std::string> coordinator_arguments = pool.coordinator();
+  coordinator_arguments.insert(coordinator_arguments.end(), {"--max-attempts", "3"});
+  ServiceProcess coordinator(coordinator_arguments, pool.log);
+  std::vector<std::unique_ptr<ServiceProcess>> workers;
+  workers.push_back(std::make_unique<ServiceProcess>(pool.worker(), pool.log));
+  workers.push_back(std::make_unique<ServiceProcess>(pool.worker(), pool.log));
+  ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
+
+  // every worker that takes the poison case is killed while it runs it, and a fresh one joins,
+  // as a case that crashes its worker would do
+  int killed = 0;
+  for (int round = 0; round < 5; ++round) {
+    std::optional<std::string> taker;
+    ASSERT_TRUE(wait_for(
+        [&] {
+          const store::CaseRow row = row_of(pool.store, "poison", poison);
+          if (row.status == "running") taker = row.worker;
+          return taker.has_value() || (row.status != "pending" && row.status != "running");
+        },
+        std::chrono::seconds(60)))
+        << testing::read_text(pool.log);
+    if (!taker) break;  // the case has ended
+    const auto victim = std::find_if(workers.begin(), workers.end(), [&](const auto& w) {
+      return w->alive() && worker_id(*w) == *taker;
+    });
+    ASSERT_NE(victim, workers.end()) << "no worker of ours is " << *taker;
+    (*victim)->kill_now();
+    ++killed;
+    workers.push_back(std::make_unique<ServiceProcess>(pool.worker(), pool.log));
+    // the loss is seen (the case leaves its worker) before the next round looks again
+    ASSERT_TRUE(wait_for(
+        [&] {
+          return row_of(pool.store, "poison", poison).worker != *taker ||
+                 row_of(pool.store, "poison", poison).status == "failed";
+        },
+        std::chrono::seconds(60)))
+        << testing::read_text(pool.log);
+  }
+  ASSERT_TRUE(wait_for([&] { return all_finished(rows_of(pool.store, "poison"), cases); },
+                       std::chrono::seconds(120)))
+      << testing::read_text(pool.log);
+  const auto rows = rows_of(pool.store, "poison");
+  EXPECT_EQ(killed, 3);
+  const store::CaseRow& poisoned = rows[static_cast<std::size_t>(poison)];
+  EXPECT_EQ(poisoned.status, "failed");
+  EXPECT_EQ(poisoned.message, "lost 3 workers while running this case");
+  EXPECT_EQ(poisoned.attempt, 3);
+  for (std::int64_t i = 0; i < cases; ++i) {
+    if (i != poison) {
+      EXPECT_EQ(rows[static_cast<std::size_t>(i)].status, "ok") << i;
+    }
+  }
+  const std::string log = testing::read_text(pool.log);
+  EXPECT_NE(log.find("job poison completed"), std::string::npos) << log;
+  report("poison case", tally(rows, cases), std::nullopt);
+}
+
 TEST(Service, WorkerFrozenPastItsLivelinessIsReplacedAndItsLateResultIgnored) {
   const TempDir dir;
   const Pool pool = pool_in(dir, 4);

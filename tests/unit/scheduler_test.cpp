@@ -2,6 +2,7 @@
 // Each test drives the events a coordinator would see and reads the decisions that come out.
 #include "scheduler.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 #include <vector>
@@ -89,6 +90,45 @@ TEST(Scheduler, ACaseOutlivingItsLeaseIsHandedOutAgainWithTheNextAttempt) {
   EXPECT_EQ(again.assignments[0].attempt, 2U);
   EXPECT_EQ(again.handouts[0].attempt, 2);
   EXPECT_EQ(scheduler.counts("j")->reassigned, 1U);
+}
+
+TEST(Scheduler, ACaseThatLosesItsWorkerEveryTimeFailsAtTheLimitAndTheJobGoesOn) {
+  SchedulerOptions limited = options(3600.0);
+  limited.max_attempts = 3;
+  Scheduler scheduler(limited);
+  scheduler.job_submitted(summary(1, "j", 2), pending(0, 2), "s1", kStart);
+  // every worker that takes case 0 dies; a new one joins after each
+  std::uint32_t lost = 0;
+  for (int round = 0; round < 3; ++round) {
+    const std::string id = "w" + std::to_string(round);
+    add_worker(scheduler, id, 1);
+    const Decisions handed = scheduler.tick(kStart + std::chrono::seconds(round));
+    for (const auto& a : handed.assignments) {
+      if (a.case_index == 1) scheduler.result(result_of(a));
+    }
+    const bool has_case_0 = std::any_of(handed.assignments.begin(), handed.assignments.end(),
+                                        [](const auto& a) { return a.case_index == 0; });
+    ASSERT_TRUE(has_case_0) << "round " << round;
+    scheduler.worker_lost(id, "lost liveliness");
+    ++lost;
+  }
+  const Decisions end = scheduler.tick(kStart + 10s);
+  // case 0 ended failed on its third loss, never handed out a fourth time; case 1 is ok
+  const store::ResultRecord* failed = nullptr;
+  for (const auto& record : end.records) {
+    if (record.case_index == 0) failed = &record;
+  }
+  ASSERT_NE(failed, nullptr);
+  EXPECT_EQ(failed->outcome.status, study::CaseStatus::kFailed);
+  EXPECT_EQ(failed->outcome.message, "lost 3 workers while running this case");
+  EXPECT_EQ(failed->attempt, 3);
+  EXPECT_EQ(failed->worker, "w2");
+  const service::Progress* progress = last_progress(end, "j");
+  ASSERT_NE(progress, nullptr);
+  EXPECT_EQ(progress->state, service::JobState::kCompleted);
+  EXPECT_EQ(progress->done, 1U);
+  EXPECT_EQ(progress->failed, 1U);
+  EXPECT_EQ(lost, 3U);
 }
 
 TEST(Scheduler, ALostWorkersCasesGoToTheOthersAtOnceNotAtTheirLease) {

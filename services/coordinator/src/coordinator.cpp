@@ -26,6 +26,7 @@ constexpr dds_attach_t kStop = 6;
 SchedulerOptions scheduler_options(const CoordinatorOptions& options, std::string model_version) {
   SchedulerOptions scheduler;
   scheduler.lease_s = options.lease_s;
+  scheduler.max_attempts = options.max_attempts;
   scheduler.model_version = std::move(model_version);
   return scheduler;
 }

@@ -14,6 +14,10 @@ int main(int argc, char** argv) {
                  "a case not reported within this many seconds is assigned again")
       ->check(CLI::Range(0.1, 86400.0))
       ->capture_default_str();
+  app.add_option("--max-attempts", options.max_attempts,
+                 "a case whose worker is lost on this many hand-outs ends failed")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   return crashsweep::service::run_service(
       "coordinator", app, argc, argv,
       [&](dds_domainid_t id, crashsweep::service::StopRequest& stop) {

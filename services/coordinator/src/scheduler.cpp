@@ -106,13 +106,32 @@ void Scheduler::requeue(ActiveJob& job, std::int64_t case_index, const char* why
   const auto flight = job.flights.find(case_index);
   if (flight == job.flights.end()) return;
   release(flight->second.worker);
+  job.changed = true;
+  // a case that has lost a worker on every hand-out is likely what kills them: it ends failed
+  if (flight->second.attempt >= options_.max_attempts) {
+    store::ResultRecord record;
+    record.job_id = job.id;
+    record.case_index = case_index;
+    record.attempt = flight->second.attempt;
+    record.worker = flight->second.worker;
+    record.outcome.status = study::CaseStatus::kFailed;
+    record.outcome.message =
+        fmt::format("lost {} workers while running this case", flight->second.attempt);
+    spdlog::error("job {} case {} failed: {} (the last {}: {})", job.name, case_index,
+                  record.outcome.message, flight->second.worker, why);
+    job.flights.erase(flight);
+    job.cases.erase(case_index);
+    ++job.failed;
+    ++job.finished_here;
+    decisions_.records.push_back(std::move(record));
+    return;
+  }
   spdlog::info("job {} case {} (attempt {} on {}) re-queued: {}", job.name, case_index,
                flight->second.attempt, flight->second.worker, why);
   job.flights.erase(flight);
   // ahead of the rest: it has waited longest
   job.queue.push_front(case_index);
   ++job.reassigned;
-  job.changed = true;
 }
 
 void Scheduler::result(service::Result result) {

@@ -17,6 +17,10 @@ using Clock = std::chrono::steady_clock;
 
 struct SchedulerOptions {
   double lease_s = 60.0;      ///< a case not reported within this is handed out again
+  /// A case whose worker is lost (or whose lease runs out) on this many hand-outs ends failed
+  /// ("lost N workers while running this case") instead of going out again: a poison case that
+  /// kills every worker that takes it does not take the whole pool down.
+  std::uint32_t max_attempts = 3;
   std::string model_version;  ///< only workers of this version get cases
   /// How often a running job's progress goes out at most.
   Clock::duration progress_interval = std::chrono::milliseconds(250);
@@ -41,7 +45,8 @@ struct Decisions {
 /// cases handed out, progress). The clock is the caller's. Cases go out one per worker per round
 /// and round-robin between jobs, each worker holding its slots and one case more; a case whose
 /// worker is lost or whose lease runs out goes back to the head of its job's queue with its
-/// attempt counted; a result is taken only from the attempt and worker it was handed to.
+/// attempt counted, until its max_attempts-th loss fails it; a result is taken only from the
+/// attempt and worker it was handed to.
 class Scheduler {
  public:
   explicit Scheduler(SchedulerOptions options);
