@@ -13,7 +13,7 @@ file(READ ${PROJECT_SOURCE_DIR}/jobs/thesis-table-7-1.toml CRASHSWEEP_DEFAULT_JO
 configure_file(src/default_job.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_job.hpp @ONLY)
 add_library(crashsweep_service_commands STATIC src/service_commands.cpp src/service_client.cpp
   src/local_pool.cpp src/query_command.cpp src/sensitivity_command.cpp src/export_command.cpp
-  src/diff_command.cpp src/junit_report.cpp)
+  src/diff_command.cpp src/junit_report.cpp src/store_command.cpp)
 target_include_directories(crashsweep_service_commands PUBLIC src PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # the services' build paths only where they are used (the other units compile the same anywhere)
 set_source_files_properties(src/local_pool.cpp PROPERTIES COMPILE_DEFINITIONS

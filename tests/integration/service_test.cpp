@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
@@ -259,6 +260,89 @@ wad_mm = [1900, 2300]
   const auto broken = run_process({CRASHSWEEP_BINARY, "criteria", mme.string()}, dir.path());
   EXPECT_EQ(broken.exit_code, 2);
   EXPECT_NE(broken.err.find("map_1.chn:4: channel file"), std::string::npos) << broken.err;
+}
+
+std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
+TEST(Service, ABackupTakenMidJobPassesTheCheckAndDamagedStoresAreRefusedUntouched) {
+  const TempDir dir;
+  const auto store = dir.path() / "store.db";
+  const int cases = 6;
+  const auto job = dir.write("care.toml", slow_job("care", cases));
+  ServiceProcess run({CRASHSWEEP_BINARY, "run", job.string(), "--workers", "2", "--store",
+                      store.string(), "--domain", domain(23), "--durable"},
+                     dir.path() / "run.out");
+  // a backup while the coordinator writes: some cases done, others running
+  ASSERT_TRUE(wait_for(
+      [&] {
+        try {
+          return tally(rows_of(store, "care"), cases).completed >= 1;
+        } catch (const std::exception&) {
+          return false;
+        }
+      },
+      std::chrono::seconds(120)))
+      << testing::read_text(dir.path() / "run.out");
+  const auto backup = dir.path() / "backup.db";
+  const auto copied = run_process(
+      {CRASHSWEEP_BINARY, "store", "backup", backup.string(), "--store", store.string()},
+      dir.path());
+  ASSERT_EQ(copied.exit_code, 0) << copied.err;
+  EXPECT_NE(copied.out.find("pages copied, the copy checked"), std::string::npos) << copied.out;
+  const auto checked =
+      run_process({CRASHSWEEP_BINARY, "store", "check", "--store", backup.string()}, dir.path());
+  EXPECT_EQ(checked.exit_code, 0) << checked.out << checked.err;
+  EXPECT_NE(checked.out.find("sound"), std::string::npos) << checked.out;
+  // a second backup onto the first is refused
+  EXPECT_EQ(run_process(
+                {CRASHSWEEP_BINARY, "store", "backup", backup.string(), "--store", store.string()},
+                dir.path())
+                .exit_code,
+            2);
+  EXPECT_EQ(run.wait(), 0) << testing::read_text(dir.path() / "run.out");
+  const auto final_check =
+      run_process({CRASHSWEEP_BINARY, "store", "check", "--store", store.string()}, dir.path());
+  EXPECT_EQ(final_check.exit_code, 0) << final_check.out << final_check.err;
+  EXPECT_NE(final_check.out.find(fmt::format("{} cases, {} results", cases, cases)),
+            std::string::npos)
+      << final_check.out;
+
+  // damaged copies: cut in half, garbage over a page, not a database at all
+  const std::string sound = file_bytes(backup);
+  ASSERT_GT(sound.size(), 3U * 4096U) << "the store is too small to damage a page of it";
+  const auto write_bytes = [&](const std::filesystem::path& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+  };
+  const auto truncated = dir.path() / "truncated.db";
+  write_bytes(truncated, sound.substr(0, sound.size() / 2));
+  const auto garbage = dir.path() / "garbage.db";
+  std::string scrambled = sound;
+  for (std::size_t i = 4096; i < 2 * 4096; ++i) scrambled[i] = static_cast<char>(0xA5 ^ (i & 0xff));
+  write_bytes(garbage, scrambled);
+  const auto text = dir.path() / "text.db";
+  write_bytes(text, "name,hic15\nvan,1667\n");
+  for (const auto& damaged : {truncated, garbage, text}) {
+    const std::string before = file_bytes(damaged);
+    for (const std::vector<std::string>& command :
+         {std::vector<std::string>{CRASHSWEEP_BINARY, "query", "--store", damaged.string()},
+          std::vector<std::string>{CRASHSWEEP_BINARY, "store", "check", "--store",
+                                   damaged.string()},
+          std::vector<std::string>{CRASHSWEEP_BINARY, "store", "backup",
+                                   (dir.path() / "never.db").string(), "--store", damaged.string()},
+          std::vector<std::string>{CRASHSWEEP_BINARY, "run", job.string(), "--store",
+                                   damaged.string(), "--domain", domain(23)},
+          std::vector<std::string>{CRASHSWEEP_COORDINATOR, "--store", damaged.string(), "--domain",
+                                   domain(23)}}) {
+      const auto refused = run_process(command, dir.path());
+      EXPECT_EQ(refused.exit_code, 2)
+          << damaged.filename() << " " << command[1] << ": " << refused.out << refused.err;
+      EXPECT_EQ(file_bytes(damaged), before) << damaged.filename() << " " << command[1];
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "never.db"));
+  }
 }
 
 TEST(Service, DiffNamesWhatMovedBetweenTwoStoresAndRunFitsTheCgroupsCpus) {
@@ -868,6 +952,67 @@ bool gone(pid_t pid) {
   const std::string stat = testing::read_text(fmt::format("/proc/{}/stat", pid));
   const auto close = stat.rfind(')');
   return stat.empty() || close == std::string::npos || stat.find(" Z ", close) == close + 1;
+}
+
+// the program a process runs (its /proc/PID/exe's name)
+std::string program_of(pid_t pid) {
+  std::error_code error;
+  return std::filesystem::read_symlink(fmt::format("/proc/{}/exe", pid), error).filename().string();
+}
+
+TEST(Service, ACoordinatorKilledUnderRunEndsRunWithCodeFourAndTheNextRunResumes) {
+  const TempDir dir;
+  const auto store = dir.path() / "store.db";
+  const auto output = dir.path() / "run.out";
+  const int cases = 6;
+  const auto job = dir.write("dies.toml", slow_job("dies", cases));
+  ServiceProcess run({CRASHSWEEP_BINARY, "run", job.string(), "--workers", "2", "--store",
+                      store.string(), "--domain", domain(22)},
+                     output);
+  // once a case is running, the coordinator `run` started is killed
+  ASSERT_TRUE(wait_for(
+      [&] {
+        try {
+          const auto rows = rows_of(store, "dies");
+          return std::any_of(rows.begin(), rows.end(),
+                             [](const auto& row) { return row.status == "running"; });
+        } catch (const std::exception&) {
+          return false;  // no store or no job yet
+        }
+      },
+      std::chrono::seconds(60)))
+      << testing::read_text(output);
+  pid_t coordinator = -1;
+  for (const pid_t child : children_of(run.pid()))
+    if (program_of(child) == "crashsweep-coordinator") coordinator = child;
+  ASSERT_GT(coordinator, 0) << "run has no coordinator child";
+  ASSERT_EQ(::kill(coordinator, SIGKILL), 0);
+  const auto killed_at = Clock::now();
+  const int code = run.wait();
+  const double exit_s = std::chrono::duration<double>(Clock::now() - killed_at).count();
+  const std::string said = testing::read_text(output);
+  EXPECT_EQ(code, 4) << said;
+  EXPECT_NE(said.find(fmt::format("the coordinator (pid {}) was killed by signal 9", coordinator)),
+            std::string::npos)
+      << said;
+  // the workers went with it: none of run's children is left
+  EXPECT_TRUE(children_of(run.pid()).empty());
+  std::cout << fmt::format(
+      "[coordinator killed under run] run exited {} with code {} {:.2f} s "
+      "after the kill\n",
+      code == 4 ? "as it should" : "wrongly", code, exit_s);
+  ::testing::Test::RecordProperty("run_exit_after_kill_s", std::to_string(exit_s));
+
+  // the store kept what finished; the next run computes only the rest
+  const auto finished_before = tally(rows_of(store, "dies"), cases).completed;
+  const auto again = run_process({CRASHSWEEP_BINARY, "run", job.string(), "--workers", "2",
+                                  "--store", store.string(), "--domain", domain(22)},
+                                 dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const Tally t = tally(rows_of(store, "dies"), cases);
+  EXPECT_EQ(t.completed, static_cast<std::size_t>(cases));
+  EXPECT_NE(again.err.find(fmt::format("{} reused", finished_before)), std::string::npos)
+      << again.err;
 }
 
 TEST(Service, RunStopsItsChildrenOnCtrlCAndTheyStopWhenItDies) {

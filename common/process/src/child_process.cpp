@@ -98,6 +98,15 @@ int ChildProcess::finish_by(std::chrono::steady_clock::time_point deadline) {
   return exit_code_of(status);
 }
 
+std::optional<int> ChildProcess::exit_code() const {
+  if (pid_ <= 0) return std::nullopt;
+  siginfo_t info{};
+  if (waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT) != 0 ||
+      info.si_pid == 0)
+    return std::nullopt;
+  return info.si_code == CLD_EXITED ? info.si_status : 128 + info.si_status;
+}
+
 int ChildProcess::stop(std::chrono::milliseconds grace) {
   terminate();
   return finish_by(std::chrono::steady_clock::now() + grace);

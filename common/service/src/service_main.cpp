@@ -73,6 +73,10 @@ int run_service(const char* program, CLI::App& app, int argc, char** argv,
   int code = 0;
   try {
     serve(id, stop);
+  } catch (const std::invalid_argument& error) {
+    // bad input found while setting up (an unusable store file): nothing was written
+    std::cerr << "crashsweep-" << program << ": " << error.what() << '\n';
+    code = 2;
   } catch (const std::exception& error) {
     std::cerr << "crashsweep-" << program << ": " << error.what() << '\n';
     code = 3;

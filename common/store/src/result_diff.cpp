@@ -80,7 +80,7 @@ std::string describe_case(const std::map<std::string, std::string>& parameters,
 ResultSet result_set_of_store(const std::filesystem::path& path, const std::string& job_name) {
   if (!std::filesystem::is_regular_file(path))
     throw std::invalid_argument(fmt::format("no store at {}", path.string()));
-  const Store store(path);
+  const Store store(path, StoreOptions{.read_only = true});
   std::optional<JobSummary> job;
   if (job_name.empty()) {
     const auto all = store.jobs();

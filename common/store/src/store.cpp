@@ -1,3 +1,4 @@
+#include <fstream>
 #include <set>
 
 #include <fmt/format.h>
@@ -55,12 +56,26 @@ std::string schema() {
   return sql;
 }
 
+// the error of the connection's last call, as the exception that says what it means: a damaged
+// or foreign file is unusable (bad input), anything else a store error
+[[noreturn]] void raise(sqlite3* db, const std::string& what) {
+  const int extended = sqlite3_extended_errcode(db);
+  const int code = extended & 0xff;
+  // a page past the end of a truncated file reads short
+  if (code == SQLITE_CORRUPT || code == SQLITE_NOTADB || extended == SQLITE_IOERR_SHORT_READ)
+    throw UnusableStore(
+        fmt::format("{} (the file is damaged or not a store; `crashsweep store "
+                    "check` says more)",
+                    what));
+  throw StoreError(what);
+}
+
 // a prepared statement, finalized on every path out
 class Statement {
  public:
   Statement(sqlite3* db, const char* sql) : db_(db) {
     if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK)
-      throw StoreError(fmt::format("store: cannot prepare '{}': {}", sql, sqlite3_errmsg(db)));
+      raise(db, fmt::format("store: cannot prepare '{}': {}", sql, sqlite3_errmsg(db)));
   }
   ~Statement() { sqlite3_finalize(statement_); }
   Statement(const Statement&) = delete;
@@ -89,7 +104,7 @@ class Statement {
     const int code = sqlite3_step(statement_);
     if (code == SQLITE_ROW) return true;
     if (code == SQLITE_DONE) return false;
-    throw StoreError(fmt::format("store: {}", sqlite3_errmsg(db_)));
+    raise(db_, fmt::format("store: {}", sqlite3_errmsg(db_)));
   }
   void reset() {
     sqlite3_reset(statement_);
@@ -109,7 +124,7 @@ class Statement {
 
  private:
   void check(int code) const {
-    if (code != SQLITE_OK) throw StoreError(fmt::format("store: {}", sqlite3_errmsg(db_)));
+    if (code != SQLITE_OK) raise(db_, fmt::format("store: {}", sqlite3_errmsg(db_)));
   }
   sqlite3* db_;
   sqlite3_stmt* statement_ = nullptr;
@@ -135,7 +150,7 @@ class Transaction {
     if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {
       const std::string message = error != nullptr ? error : "unknown error";
       sqlite3_free(error);
-      throw StoreError(fmt::format("store: {}: {}", sql, message));
+      raise(db_, fmt::format("store: {}: {}", sql, message));
     }
   }
   sqlite3* db_;
@@ -177,22 +192,72 @@ study::CaseParameters parse_parameters(const std::string& parameters_json) {
   return parameters;
 }
 
-Store::Store(const std::filesystem::path& path) : path_(path) {
-  if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) {
+Store::Store(const std::filesystem::path& path, StoreOptions options) : path_(path) {
+  // a file that is there must be a store before anything is written to it
+  std::error_code error;
+  const bool existing = std::filesystem::file_size(path, error) > 0 && !error;
+  if (existing) require_sqlite_header(path);
+  if (options.read_only && !existing)
+    throw UnusableStore(fmt::format("store {}: no store there", path.string()));
+  const int flags =
+      options.read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
     throw StoreError(fmt::format("store {}: cannot open: {}", path.string(), message));
   }
-  // one writer, readers beside it; wait for a lock rather than fail at once
-  sqlite3_busy_timeout(db_, 5000);
-  execute("PRAGMA journal_mode=WAL");
-  execute("PRAGMA synchronous=NORMAL");
-  execute("PRAGMA foreign_keys=ON");
-  // reads of many results through memory-mapped pages rather than a read call per page
-  execute("PRAGMA mmap_size=268435456");
-  execute(schema().c_str());
-  add_missing_metric_columns();
+  try {
+    // one writer, readers beside it; wait for a lock rather than fail at once
+    sqlite3_busy_timeout(db_, 5000);
+    if (existing) quick_check();
+    if (!options.read_only) {
+      execute("PRAGMA journal_mode=WAL");
+      execute(options.durable ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
+    }
+    execute("PRAGMA foreign_keys=ON");
+    // reads of many results through memory-mapped pages rather than a read call per page
+    execute("PRAGMA mmap_size=268435456");
+    if (!options.read_only) {
+      execute(schema().c_str());
+      add_missing_metric_columns();
+    } else {
+      Statement tables(db_,
+                       "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN "
+                       "('jobs', 'cases', 'results')");
+      if (!tables.step() || tables.integer(0) != 3)
+        throw UnusableStore(
+            fmt::format("store {}: an SQLite database, but not a crashsweep store", path.string()));
+    }
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+void Store::require_sqlite_header(const std::filesystem::path& path) {
+  // every SQLite database begins with these 16 bytes (sqlite.org/fileformat.html, 1.3)
+  constexpr std::string_view kHeader("SQLite format 3\0", 16);
+  std::ifstream file(path, std::ios::binary);
+  std::string start(kHeader.size(), '\0');
+  file.read(start.data(), static_cast<std::streamsize>(start.size()));
+  if (!file || start != kHeader)
+    throw UnusableStore(fmt::format("store {}: not an SQLite database", path.string()));
+}
+
+void Store::quick_check() const {
+  // the pages and their structure, without the slower cross-checks of the indices
+  Statement check(db_, "PRAGMA quick_check(5)");
+  std::vector<std::string> problems;
+  while (check.step()) {
+    if (check.text(0) != "ok") problems.push_back(check.text(0));
+  }
+  if (!problems.empty())
+    throw UnusableStore(
+        fmt::format("store {}: the file is damaged: {} (`crashsweep store check` "
+                    "says more)",
+                    path_.string(), problems.front()));
 }
 
 void Store::add_missing_metric_columns() {
@@ -215,8 +280,91 @@ void Store::execute(const char* sql) const {
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {
     const std::string message = error != nullptr ? error : "unknown error";
     sqlite3_free(error);
-    throw StoreError(fmt::format("store {}: {}", path_.string(), message));
+    raise(db_, fmt::format("store {}: {}", path_.string(), message));
   }
+}
+
+StoreCheck Store::check() const {
+  StoreCheck found;
+  {
+    Statement integrity(db_, "PRAGMA integrity_check(20)");
+    while (integrity.step()) {
+      if (integrity.text(0) != "ok") found.problems.push_back("integrity: " + integrity.text(0));
+    }
+  }
+  if (!found.problems.empty()) return found;  // the invariants would read damaged pages
+  const auto count = [&](const char* sql) {
+    Statement statement(db_, sql);
+    return statement.step() ? statement.integer(0) : 0;
+  };
+  found.jobs = count("SELECT count(*) FROM jobs");
+  found.cases = count("SELECT count(*) FROM cases");
+  found.results = count("SELECT count(*) FROM results");
+  // each invariant: how many rows break it, and what that means
+  const std::pair<const char*, const char*> invariants[] = {
+      {"SELECT count(*) FROM cases c WHERE c.state = 'done' AND NOT EXISTS "
+       "(SELECT 1 FROM results r WHERE r.key = c.key)",
+       "case(s) marked done without a result"},
+      {"SELECT count(*) FROM cases c WHERE c.state = 'done' AND EXISTS (SELECT 1 FROM results r "
+       "WHERE r.key = c.key AND r.status NOT IN ('ok', 'diverged', 'failed', 'invalid'))",
+       "done case(s) whose result is not terminal"},
+      {"SELECT count(*) FROM cases c WHERE c.state != 'done' AND EXISTS "
+       "(SELECT 1 FROM results r WHERE r.key = c.key)",
+       "case(s) with a result but not marked done"},
+      {"SELECT count(*) FROM results r WHERE NOT EXISTS (SELECT 1 FROM cases c WHERE c.key = "
+       "r.key)",
+       "orphan result(s): of no case"},
+      {"SELECT count(*) FROM jobs j WHERE j.state = 'done' AND EXISTS (SELECT 1 FROM cases c "
+       "WHERE c.job_id = j.id AND c.state != 'done')",
+       "job(s) marked done with cases not done"},
+  };
+  for (const auto& [sql, meaning] : invariants) {
+    if (const std::int64_t broken = count(sql); broken > 0)
+      found.problems.push_back(fmt::format("{} {}", broken, meaning));
+  }
+  return found;
+}
+
+std::int64_t Store::backup(const std::filesystem::path& destination) const {
+  if (std::filesystem::exists(destination))
+    throw StoreError(fmt::format("store backup: {} exists; give a new file", destination.string()));
+  sqlite3* copy = nullptr;
+  const auto fail = [&](const std::string& why) {
+    sqlite3_close(copy);
+    std::error_code ignored;
+    std::filesystem::remove(destination, ignored);
+    throw StoreError(fmt::format("store backup to {}: {}", destination.string(), why));
+  };
+  if (sqlite3_open_v2(destination.c_str(), &copy, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
+                      nullptr) != SQLITE_OK)
+    fail(copy != nullptr ? sqlite3_errmsg(copy) : "out of memory");
+  sqlite3_backup* backup = sqlite3_backup_init(copy, "main", db_, "main");
+  if (backup == nullptr) fail(sqlite3_errmsg(copy));
+  // in steps, so a writer is held up for a step at a time, not for the whole copy; a step that
+  // meets the writer's lock waits for it (the busy timeout) and is tried again
+  int code = SQLITE_OK;
+  while (code == SQLITE_OK || code == SQLITE_BUSY || code == SQLITE_LOCKED) {
+    code = sqlite3_backup_step(backup, 256);
+    if (code == SQLITE_BUSY || code == SQLITE_LOCKED) sqlite3_sleep(5);
+  }
+  const std::int64_t pages = sqlite3_backup_pagecount(backup);
+  sqlite3_backup_finish(backup);
+  if (code != SQLITE_DONE) fail(sqlite3_errstr(code));
+  char* error = nullptr;
+  if (sqlite3_exec(copy, "PRAGMA journal_mode=WAL", nullptr, nullptr, &error) != SQLITE_OK) {
+    const std::string message = error != nullptr ? error : "unknown error";
+    sqlite3_free(error);
+    fail(message);
+  }
+  sqlite3_close(copy);
+  copy = nullptr;
+  // the copy must open and pass the quick check like any store
+  try {
+    const Store check(destination, StoreOptions{.read_only = true});
+  } catch (const StoreError& refused) {
+    fail(refused.what());
+  }
+  return pages;
 }
 
 JobSummary Store::create_job(const study::Job& job, const std::string& model_version) {

@@ -111,6 +111,9 @@ int run_diff(const DiffOptions& options, std::ostream& out, std::ostream& err) {
   } catch (const std::invalid_argument& error) {
     err << "crashsweep diff: " << error.what() << '\n';
     return kExitInvalidInput;
+  } catch (const store::UnusableStore& error) {
+    err << "crashsweep diff: " << error.what() << '\n';
+    return kExitInvalidInput;
   } catch (const store::StoreError& error) {
     err << "crashsweep diff: " << error.what() << '\n';
     return kExitServiceUnavailable;

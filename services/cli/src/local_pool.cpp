@@ -2,18 +2,12 @@
 
 #include <chrono>
 #include <csignal>
+#include <fstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 namespace crashsweep::cli {
-namespace {
-
-// how long a child may take to finish its current case and leave
-constexpr auto kGrace = std::chrono::seconds(10);
-
-}  // namespace
-
 std::filesystem::path service_program(const std::string& name) {
   std::error_code error;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
@@ -27,12 +21,13 @@ std::filesystem::path service_program(const std::string& name) {
 }
 
 LocalPool::LocalPool(const std::filesystem::path& store, dds_domainid_t domain, unsigned workers,
-                     const std::filesystem::path& log)
+                     const std::filesystem::path& log, const std::vector<std::string>& coordinator)
     : log_(log) {
   const std::string domain_text = std::to_string(domain);
   try {
-    start(service_program("crashsweep-coordinator"),
-          {"--store", store.string(), "--domain", domain_text});
+    std::vector<std::string> arguments{"--store", store.string(), "--domain", domain_text};
+    arguments.insert(arguments.end(), coordinator.begin(), coordinator.end());
+    start(service_program("crashsweep-coordinator"), arguments);
     const auto worker = service_program("crashsweep-worker");
     for (unsigned i = 0; i < workers; ++i) start(worker, {"--slots", "1", "--domain", domain_text});
   } catch (...) {
@@ -55,11 +50,43 @@ bool LocalPool::coordinator_alive() const {
   return !children_.empty() && children_.front().alive();
 }
 
-void LocalPool::stop() {
+std::optional<std::string> LocalPool::failure() const {
+  if (children_.empty()) return std::nullopt;
+  // how a child ended ("was killed by signal 9"), empty while it runs
+  const auto ended = [](const process::ChildProcess& child) {
+    const std::optional<int> code = child.exit_code();
+    if (!code) return std::string();
+    return *code > 128 ? fmt::format("was killed by signal {}", *code - 128)
+                       : fmt::format("exited with code {}", *code);
+  };
+  std::string what;
+  if (const std::string coordinator = ended(children_.front()); !coordinator.empty()) {
+    what = fmt::format("the coordinator (pid {}) {}", children_.front().pid(), coordinator);
+  } else {
+    if (children_.size() < 2) return std::nullopt;
+    std::string last;
+    for (std::size_t i = 1; i < children_.size(); ++i) {
+      const std::string worker = ended(children_[i]);
+      if (worker.empty()) return std::nullopt;  // a worker still runs
+      last = fmt::format("pid {} {}", children_[i].pid(), worker);
+    }
+    what = fmt::format("every worker (the last, {})", last);
+  }
+  // the services share one log: its last line is the last any of them said
+  std::ifstream log(log_);
+  std::string line;
+  std::string last_line;
+  while (std::getline(log, line)) {
+    if (!line.empty()) last_line = line;
+  }
+  return last_line.empty() ? what : fmt::format("{}; the log's last line: {}", what, last_line);
+}
+
+void LocalPool::stop(std::chrono::milliseconds grace) {
   // workers first, so no result is written to a coordinator already gone; then each gets the
   // same grace to finish its current case
   for (auto it = children_.rbegin(); it != children_.rend(); ++it) it->terminate();
-  const auto deadline = std::chrono::steady_clock::now() + kGrace;
+  const auto deadline = std::chrono::steady_clock::now() + grace;
   for (auto& child : children_) child.finish_by(deadline);
   children_.clear();
 }

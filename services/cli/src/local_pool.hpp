@@ -1,6 +1,8 @@
 #pragma once
 
+#include <chrono>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,19 +17,24 @@ namespace crashsweep::cli {
 /// after a grace period) when this goes, and get SIGTERM if this process dies first.
 class LocalPool {
  public:
-  /// Starts the coordinator on `store` and `workers` workers of one slot each. Throws
-  /// std::runtime_error if a program cannot be found or started.
+  /// Starts the coordinator on `store` (with the further options `coordinator`) and `workers`
+  /// workers of one slot each. Throws std::runtime_error if a program cannot be found or started.
   LocalPool(const std::filesystem::path& store, dds_domainid_t domain, unsigned workers,
-            const std::filesystem::path& log);
+            const std::filesystem::path& log, const std::vector<std::string>& coordinator = {});
   ~LocalPool();
   LocalPool(const LocalPool&) = delete;
   LocalPool& operator=(const LocalPool&) = delete;
 
-  /// Stops every child and waits for it. Safe to call twice.
-  void stop();
+  /// Stops every child and waits for it, each at most `grace` before SIGKILL. Safe to call
+  /// twice.
+  void stop(std::chrono::milliseconds grace = std::chrono::seconds(10));
 
   /// True while the coordinator runs.
   [[nodiscard]] bool coordinator_alive() const;
+
+  /// What has gone wrong with the pool, if anything has: the coordinator has exited, or every
+  /// worker has ("the coordinator (pid 4242) was killed by signal 9; the log's last line: ...").
+  [[nodiscard]] std::optional<std::string> failure() const;
 
  private:
   void start(const std::filesystem::path& program, const std::vector<std::string>& arguments);

@@ -22,6 +22,7 @@
 #include "sensitivity_command.hpp"
 #include "service_commands.hpp"
 #include "simulate_command.hpp"
+#include "store_command.hpp"
 
 namespace {
 
@@ -124,6 +125,22 @@ int main(int argc, char** argv) {
   export_command->add_option("--iso-mme", export_options.iso_mme_dir,
                              "write an ISO-MME test <job>_<case> here");
   export_command->add_option("--csv", export_options.csv_dir, "write the CSV channel files here");
+
+  // crashsweep store check | backup OUT
+  std::filesystem::path store_path = "crashsweep.db";
+  std::filesystem::path backup_destination;
+  CLI::App* store_command =
+      app.add_subcommand("store", "Look after a summary store: check it, back it up");
+  store_command->require_subcommand(1);
+  CLI::App* store_check = store_command->add_subcommand(
+      "check", "SQLite's integrity check and the store's invariants: 0 sound, 1 problems found");
+  store_check->add_option("--store", store_path, "SQLite summary store")->capture_default_str();
+  CLI::App* store_backup = store_command->add_subcommand(
+      "backup",
+      "Copy the store to a new file (SQLite online backup: safe while a coordinator "
+      "writes it)");
+  store_backup->add_option("out", backup_destination, "the copy, a new file")->required();
+  store_backup->add_option("--store", store_path, "SQLite summary store")->capture_default_str();
 
   // crashsweep report --out DIR
   ReportOptions report;
@@ -229,6 +246,14 @@ int main(int argc, char** argv) {
       ->add_option("--max-wall-s", run_options.max_wall_s,
                    "cancel the job cleanly past this wall time, s, reporting the unfinished cases")
       ->check(CLI::PositiveNumber);
+  run_command->add_flag("--durable", run_options.durable,
+                        "the coordinator commits with synchronous=FULL (no commit lost to a power "
+                        "loss)");
+  run_command
+      ->add_option("--max-attempts", run_options.max_attempts,
+                   "a case whose worker is lost on this many hand-outs ends failed")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   add_service_options(run_command, run_options.service);
 
   // crashsweep submit JOB.toml
@@ -326,6 +351,9 @@ int main(int argc, char** argv) {
   if (compare_command->parsed()) return run_compare(compare, std::cout, std::cerr);
   if (diff_command->parsed()) return run_diff(diff, std::cout, std::cerr);
   if (export_command->parsed()) return run_export(export_options, std::cout, std::cerr);
+  if (store_check->parsed()) return run_store_check(store_path, std::cout, std::cerr);
+  if (store_backup->parsed())
+    return run_store_backup(store_path, backup_destination, std::cout, std::cerr);
   if (report_command->parsed()) {
     report.progress = isatty(STDERR_FILENO) != 0;
     return run_report(report, std::cout, std::cerr);

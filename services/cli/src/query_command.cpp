@@ -530,7 +530,7 @@ int print_from_store_job(const char* command, const std::filesystem::path& store
     return kExitInvalidInput;
   }
   try {
-    const store::Store store(store_path);
+    const store::Store store(store_path, store::StoreOptions{.read_only = true});
     std::optional<store::JobSummary> job;
     if (job_name.empty()) {
       const auto all = store.jobs();
@@ -545,6 +545,9 @@ int print_from_store_job(const char* command, const std::filesystem::path& store
     }
     out << text(store, *job);
   } catch (const std::invalid_argument& error) {
+    err << "crashsweep " << command << ": " << error.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const store::UnusableStore& error) {
     err << "crashsweep " << command << ": " << error.what() << '\n';
     return kExitInvalidInput;
   } catch (const store::StoreError& error) {

@@ -73,10 +73,10 @@ void ServiceClient::cancel(const std::string& job, std::chrono::milliseconds tim
 }
 
 bool ServiceClient::follow(const std::function<bool(const service::Progress&)>& each,
-                           std::chrono::milliseconds timeout,
-                           const std::atomic<bool>& interrupted) {
+                           std::chrono::milliseconds timeout, const std::atomic<bool>& interrupted,
+                           const std::function<bool()>& give_up) {
   const auto deadline = Clock::now() + timeout;
-  while (!interrupted.load()) {
+  while (!interrupted.load() && !(give_up && give_up())) {
     bool finished = false;
     status_reader_.take([&](const void* sample) {
       if (!finished) finished = each(service::progress_from(sample));

@@ -34,10 +34,11 @@ class ServiceClient {
   void cancel(const std::string& job, std::chrono::milliseconds timeout);
 
   /// Hands every JobStatus that arrives to `each` until it returns true (then returns true),
-  /// `timeout` passes or `interrupted` turns true (then false). Late joiners see each job's
-  /// latest status first.
+  /// `timeout` passes, `interrupted` turns true or `give_up` (asked at least every 200 ms)
+  /// returns true (then false). Late joiners see each job's latest status first.
   bool follow(const std::function<bool(const service::Progress&)>& each,
-              std::chrono::milliseconds timeout, const std::atomic<bool>& interrupted);
+              std::chrono::milliseconds timeout, const std::atomic<bool>& interrupted,
+              const std::function<bool()>& give_up = {});
 
  private:
   void wait_matched(const transport::Writer& writer, std::chrono::milliseconds timeout,

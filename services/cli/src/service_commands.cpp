@@ -50,7 +50,8 @@ std::optional<Progress> follow_submission(ServiceClient& client, const std::stri
                                           const ServiceOptions& options,
                                           const std::atomic<bool>& interrupted, bool to_the_end,
                                           std::ostream& err,
-                                          std::chrono::milliseconds limit = kForever) {
+                                          std::chrono::milliseconds limit = kForever,
+                                          const std::function<bool()>& give_up = {}) {
   std::optional<Progress> last;
   bool drawn = false;
   // a bar redrawn in place on a terminal; elsewhere (a CI log) a line at every tenth
@@ -77,7 +78,7 @@ std::optional<Progress> follow_submission(ServiceClient& client, const std::stri
         }
         return !to_the_end || service::is_terminal(p.state);
       },
-      to_the_end ? limit : milliseconds(options.timeout_s), interrupted);
+      to_the_end ? limit : milliseconds(options.timeout_s), interrupted, give_up);
   if (drawn) err << '\n';
   return last;
 }
@@ -114,12 +115,32 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
     err << "crashsweep run: " << error.what() << '\n';
     return kExitInvalidInput;
   }
+  // a store file that is there must be a store: refused before anything starts or writes to it
+  if (std::filesystem::exists(options.store)) {
+    try {
+      const store::Store check(options.store, store::StoreOptions{.read_only = true});
+    } catch (const store::UnusableStore& error) {
+      err << "crashsweep run: " << error.what() << '\n';
+      return kExitInvalidInput;
+    } catch (const store::StoreError&) {
+      // busy or unreadable now: the coordinator will say so
+    }
+  }
   // as many workers as the CPUs this process may use: its affinity and its cgroup's quota
   const unsigned workers = options.workers > 0 ? options.workers : process::usable_cpus();
   const std::filesystem::path log = options.store.string() + ".log";
   std::optional<Progress> end;
+  std::optional<std::string> died;  // what of the pool died under us
   try {
-    LocalPool pool(options.store, domain, workers, log);
+    std::vector<std::string> coordinator{"--max-attempts", std::to_string(options.max_attempts)};
+    if (options.durable) coordinator.emplace_back("--durable");
+    LocalPool pool(options.store, domain, workers, log, coordinator);
+    // the children are watched while the job runs: a dead coordinator, or no worker left,
+    // ends the wait at once
+    const auto give_up = [&] {
+      died = pool.failure();
+      return died.has_value();
+    };
     ServiceClient client(domain);
     err << fmt::format("crashsweep run: job {} ({} cases) on {} worker(s), store {}, logs {}\n",
                        job.name, job.cases.size(), workers, options.store.string(), log.string());
@@ -129,7 +150,16 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
     const std::chrono::milliseconds limit =
         options.max_wall_s > 0.0 ? milliseconds(options.max_wall_s) : kForever;
     end = follow_submission(client, job.name, submission, options.service, interrupted, true, err,
-                            limit);
+                            limit, give_up);
+    if (died) {
+      // the rest stop at once: a worker mid-case gets a second, not the usual grace
+      pool.stop(std::chrono::seconds(1));
+      err << fmt::format(
+          "crashsweep run: {} died; the rest were stopped. The store keeps what finished, and "
+          "`crashsweep run` again resumes the rest; the services' log is {}\n",
+          *died, log.string());
+      return kExitServiceDied;
+    }
     if (options.max_wall_s > 0.0 && !interrupted && (!end || !service::is_terminal(end->state))) {
       // past the wall-time limit: cancel, and wait for the coordinator to say so
       err << fmt::format("crashsweep run: --max-wall-s {} reached; cancelling job {}\n",

@@ -24,13 +24,16 @@ struct RunOptions {
   std::string bands = "table-7-1";  ///< the colour bands of the result table
   std::filesystem::path junit;      ///< also a JUnit report here (empty: none)
   double max_wall_s = 0.0;          ///< cancel the job past this wall time, s (0: no limit)
+  bool durable = false;             ///< the coordinator commits with synchronous=FULL
+  std::uint32_t max_attempts = 3;   ///< the coordinator's --max-attempts
   ServiceOptions service;
 };
 
 /// `crashsweep run [JOB.toml]`: checks the job file (exit 2 before anything starts), starts a
 /// coordinator and the workers on loopback, submits the job, shows its progress, prints the
-/// result table and stops the children. 0 all ok, 1 some cases failed, 2 invalid job, 3 the
-/// services could not be started or did not answer.
+/// result table and stops the children. 0 all ok, 1 some cases failed, 2 invalid job or an
+/// unusable store file, 3 the services could not be started or did not answer, 4 the
+/// coordinator (or every worker) died under it (it says which and why, and stops the rest).
 int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std::ostream& out,
             std::ostream& err);
 

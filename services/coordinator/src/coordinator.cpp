@@ -35,7 +35,7 @@ SchedulerOptions scheduler_options(const CoordinatorOptions& options, std::strin
 
 Coordinator::Coordinator(const CoordinatorOptions& options)
     : options_(options),
-      store_(options.store),
+      store_(options.store, store::StoreOptions{.durable = options.durable}),
       model_version_(service::model_version()),
       known_names_(service::known_names()),
       scheduler_(scheduler_options(options, model_version_)),

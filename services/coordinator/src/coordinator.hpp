@@ -17,8 +17,9 @@ namespace crashsweep::coordinator {
 struct CoordinatorOptions {
   dds_domainid_t domain = 0;
   std::filesystem::path store = "crashsweep.db";
-  double lease_s = 60.0;  ///< a case not reported within this is assigned again
+  double lease_s = 60.0;           ///< a case not reported within this is assigned again
   std::uint32_t max_attempts = 3;  ///< SchedulerOptions::max_attempts
+  bool durable = false;            ///< store::StoreOptions::durable
 };
 
 /// The coordinator (docs/architecture.md): a DDS and SQLite adapter around the Scheduler. It

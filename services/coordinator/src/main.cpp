@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
                  "a case not reported within this many seconds is assigned again")
       ->check(CLI::Range(0.1, 86400.0))
       ->capture_default_str();
+  app.add_flag("--durable", options.durable,
+               "commit with synchronous=FULL: no commit lost to a power loss (slower)");
   app.add_option("--max-attempts", options.max_attempts,
                  "a case whose worker is lost on this many hand-outs ends failed")
       ->check(CLI::Range(1, 100))
@@ -22,7 +24,12 @@ int main(int argc, char** argv) {
       "coordinator", app, argc, argv,
       [&](dds_domainid_t id, crashsweep::service::StopRequest& stop) {
         options.domain = id;
-        crashsweep::coordinator::Coordinator coordinator(options);
-        coordinator.run(stop);
+        try {
+          crashsweep::coordinator::Coordinator coordinator(options);
+          coordinator.run(stop);
+        } catch (const crashsweep::store::UnusableStore& error) {
+          // a file that is no store is bad input, never overwritten
+          throw std::invalid_argument(error.what());
+        }
       });
 }

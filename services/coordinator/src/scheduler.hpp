@@ -16,7 +16,7 @@ namespace crashsweep::coordinator {
 using Clock = std::chrono::steady_clock;
 
 struct SchedulerOptions {
-  double lease_s = 60.0;      ///< a case not reported within this is handed out again
+  double lease_s = 60.0;  ///< a case not reported within this is handed out again
   /// A case whose worker is lost (or whose lease runs out) on this many hand-outs ends failed
   /// ("lost N workers while running this case") instead of going out again: a poison case that
   /// kills every worker that takes it does not take the whole pool down.

@@ -163,7 +163,7 @@ int run_report(const ReportOptions& options, std::ostream& out, std::ostream& er
     const criteria::BandSet& bands = criteria::band_set(options.bands);
     if (study::find_metric(options.metric) == nullptr)
       throw std::invalid_argument(fmt::format("--metric {}: no such metric", options.metric));
-    const store::Store store(options.store);
+    const store::Store store(options.store, store::StoreOptions{.read_only = true});
     std::optional<store::JobSummary> job;
     if (options.job.empty()) {
       const auto all = store.jobs();
@@ -204,6 +204,9 @@ int run_report(const ReportOptions& options, std::ostream& out, std::ostream& er
                                       : fmt::format("{} reruns differ from the store", differing));
     return differing == 0 ? kExitOk : kExitCasesFailed;
   } catch (const std::invalid_argument& error) {
+    err << "crashsweep report: " << error.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const store::UnusableStore& error) {
     err << "crashsweep report: " << error.what() << '\n';
     return kExitInvalidInput;
   } catch (const store::StoreError& error) {

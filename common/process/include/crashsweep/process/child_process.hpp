@@ -3,6 +3,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <sys/types.h>
 #include <vector>
@@ -26,6 +27,9 @@ class ChildProcess {
   [[nodiscard]] pid_t pid() const { return pid_; }
   /// True while it runs (false once it has exited, been reaped or stopped).
   [[nodiscard]] bool alive() const;
+  /// Its exit code once it has exited by itself but is not yet reaped (128 + signal if killed);
+  /// nothing while it runs or once reaped. Looks without reaping.
+  [[nodiscard]] std::optional<int> exit_code() const;
   /// Sends `number` (nothing once it has been reaped).
   void signal(int number) const;
   /// Asks it to stop: SIGCONT (a frozen process could not act on the rest), then SIGTERM.

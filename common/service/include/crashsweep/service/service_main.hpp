@@ -19,8 +19,9 @@ inline constexpr std::array<const char*, 5> kLogLevels{"trace", "debug", "info",
 /// loopback DDS configuration unless CYCLONEDDS_URI is set, takes SIGINT and SIGTERM on a thread
 /// of their own (blocked everywhere else) and turns them into a StopRequest, and calls
 /// `serve(domain, stop)` until it returns. Returns the exit code: 0 (also for --help), 2 for a
-/// bad option or domain (named on stderr, nothing set up), 3 if `serve` throws (DDS or the store
-/// could not be set up), the reason on stderr.
+/// bad option or domain (named on stderr, nothing set up) or `serve` throwing
+/// std::invalid_argument (bad input: an unusable store file), 3 if `serve` throws anything else
+/// (DDS or the store could not be set up), the reason on stderr.
 int run_service(const char* program, CLI::App& app, int argc, char** argv,
                 const std::function<void(dds_domainid_t, StopRequest&)>& serve);
 

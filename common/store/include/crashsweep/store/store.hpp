@@ -22,6 +22,33 @@ class StoreError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The file is not a usable store: not an SQLite database, damaged (a truncated file, garbage in
+/// a page), or a database of something else. Bad input to a command (exit code 2), and nothing
+/// is written to it.
+class UnusableStore : public StoreError {
+ public:
+  using StoreError::StoreError;
+};
+
+/// How a store is opened.
+struct StoreOptions {
+  /// Only reads (query, report, diff): the file is never written, and must exist.
+  bool read_only = false;
+  /// synchronous=FULL: every commit is on the disk before it returns, so a power loss or an OS
+  /// crash loses none. The default, NORMAL, is safe against the process crashing (WAL) but may
+  /// lose the last commits to a power loss.
+  bool durable = false;
+};
+
+/// What `crashsweep store check` found: SQLite's integrity check, then the store's own
+/// invariants. Empty problems: a sound store.
+struct StoreCheck {
+  std::vector<std::string> problems;
+  std::int64_t jobs = 0;
+  std::int64_t cases = 0;
+  std::int64_t results = 0;
+};
+
 /// A case's outcome as the coordinator records it: whose attempt, and what it produced.
 struct ResultRecord {
   std::int64_t job_id = 0;
@@ -97,8 +124,10 @@ study::CaseParameters parse_parameters(const std::string& parameters_json);
 /// twice changes nothing; a case keeps exactly one terminal result.
 class Store {
  public:
-  /// Opens (creating if needed) the store at `path`. Throws StoreError if it cannot.
-  explicit Store(const std::filesystem::path& path);
+  /// Opens (creating if needed, unless read only) the store at `path`. An existing file is
+  /// checked first (its header, then SQLite's quick_check) and refused with UnusableStore before
+  /// anything is written to it. Throws StoreError if it cannot be opened.
+  explicit Store(const std::filesystem::path& path, StoreOptions options = {});
   ~Store();
   Store(const Store&) = delete;
   Store& operator=(const Store&) = delete;
@@ -136,11 +165,24 @@ class Store {
   void each_row(std::int64_t job_id, bool with_result_json,
                 const std::function<void(const CaseRow&)>& visit) const;
   void cancel(std::int64_t job_id);
+
+  /// SQLite's full integrity check and the store's invariants: every done case has its one
+  /// terminal result, no result belongs to no case, no case short of done has a result, no job
+  /// marked done has a case that is not. Throws UnusableStore if the file cannot be read at all.
+  [[nodiscard]] StoreCheck check() const;
+
+  /// Copies the store to a new file `destination` with SQLite's online backup API (safe while a
+  /// coordinator writes it: the copy is of one moment), then quick-checks the copy; returns the
+  /// pages copied. Throws StoreError if `destination` exists or the copy fails (nothing is left
+  /// behind).
+  std::int64_t backup(const std::filesystem::path& destination) const;
   /// Makes a cancelled job running again (its remaining cases are to be run).
   void reopen(std::int64_t job_id);
 
  private:
   void execute(const char* sql) const;
+  static void require_sqlite_header(const std::filesystem::path& path);
+  void quick_check() const;
   void add_missing_metric_columns();
   [[nodiscard]] JobSummary summary(std::int64_t job_id) const;
   void refresh_state(std::int64_t job_id);
