@@ -113,3 +113,10 @@ add_test(NAME report.browser
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/browser/report_test.sh $<TARGET_FILE:crashsweep>
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report-browser 81)
 set_tests_properties(report.browser PROPERTIES LABELS integration)
+
+# the store's disk filling mid-job and growing again, on a tmpfs in a private mount namespace
+# (root, as in CI; it fails, never skips, without): domain 84
+add_test(NAME faults.full_disk
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/faults/full_disk_test.sh $<TARGET_FILE:crashsweep>
+    ${CMAKE_CURRENT_BINARY_DIR}/faults-full-disk 84)
+set_tests_properties(faults.full_disk PROPERTIES LABELS integration)

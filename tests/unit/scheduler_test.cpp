@@ -131,6 +131,37 @@ TEST(Scheduler, ACaseThatLosesItsWorkerEveryTimeFailsAtTheLimitAndTheJobGoesOn) 
   EXPECT_EQ(lost, 3U);
 }
 
+TEST(Scheduler, WhileTheStoreRefusesWritesNothingGoesOutAndTakenBackCasesKeepTheirAttempts) {
+  Scheduler scheduler(options(3600.0));
+  add_worker(scheduler, "w1", 1);
+  scheduler.job_submitted(summary(1, "j", 3), pending(0, 3), "s1", kStart);
+  const Decisions first = scheduler.tick(kStart);
+  ASSERT_EQ(first.handouts.size(), 2U);  // a slot and one more
+  // the store refused to mark them: back to the head of the queue, attempts as they were
+  scheduler.take_back(first.handouts);
+  scheduler.set_store_fault("the store cannot be written (disk full)");
+  EXPECT_EQ(scheduler.counts("j")->in_flight, 0U);
+  EXPECT_EQ(scheduler.counts("j")->queued, 3U);
+  const Decisions held = scheduler.tick(kStart + 1s);
+  EXPECT_TRUE(held.assignments.empty());
+  const service::Progress* progress = last_progress(held, "j");
+  ASSERT_NE(progress, nullptr);
+  EXPECT_EQ(progress->state, service::JobState::kRunning);
+  EXPECT_EQ(progress->message, "the store cannot be written (disk full)");
+  // once it takes writes, the same cases go out in the same order, still their first attempt
+  scheduler.set_store_fault(std::nullopt);
+  const Decisions again = scheduler.tick(kStart + 2s);
+  ASSERT_EQ(again.assignments.size(), 2U);
+  EXPECT_EQ(again.assignments[0].case_index, first.assignments[0].case_index);
+  EXPECT_EQ(again.assignments[1].case_index, first.assignments[1].case_index);
+  EXPECT_EQ(again.assignments[0].attempt, 1U);
+  EXPECT_EQ(again.assignments[1].attempt, 1U);
+  EXPECT_EQ(scheduler.counts("j")->reassigned, 0U);
+  const service::Progress* resumed = last_progress(again, "j");
+  ASSERT_NE(resumed, nullptr);
+  EXPECT_EQ(resumed->message, "");
+}
+
 TEST(Scheduler, ALostWorkersCasesGoToTheOthersAtOnceNotAtTheirLease) {
   Scheduler scheduler(options(3600.0));
   add_worker(scheduler, "w1", 1);

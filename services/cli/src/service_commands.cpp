@@ -39,9 +39,12 @@ std::string progress_line(const Progress& p) {
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(kWidth, '.');
   const std::string eta = p.eta_s >= 0.0 ? fmt::format("ETA {:.0f} s", p.eta_s) : "ETA -";
-  return fmt::format("{} [{}] {}/{} done, {} failed, {} running, {} reused, {:.2f} cases/s, {}",
+  // a running job's message is what holds it up (the store refusing writes)
+  const std::string held =
+      p.state == JobState::kRunning && !p.message.empty() ? " - " + p.message : std::string();
+  return fmt::format("{} [{}] {}/{} done, {} failed, {} running, {} reused, {:.2f} cases/s, {}{}",
                      p.name, bar, finished, p.total, p.failed, p.running, p.reused,
-                     p.cases_per_second, eta);
+                     p.cases_per_second, eta, held);
 }
 
 // follows one submission to its end: accepted under the job's name, or rejected under its id
@@ -116,7 +119,8 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
     return kExitInvalidInput;
   }
   // a store file that is there must be a store: refused before anything starts or writes to it
-  if (std::filesystem::exists(options.store)) {
+  std::error_code no_size;
+  if (std::filesystem::file_size(options.store, no_size) > 0 && !no_size) {
     try {
       const store::Store check(options.store, store::StoreOptions{.read_only = true});
     } catch (const store::UnusableStore& error) {
@@ -289,6 +293,11 @@ int job_status(const std::string& job, bool watch, const ServiceOptions& options
       out << fmt::format("{:<28}{:<11}{:>8}{:>8}{:>8}{:>8}{:>8}{:>10.2f}{:>9.0f}\n", name,
                          service::to_string(p.state), p.done, p.failed, p.running, p.total,
                          p.reused, p.cases_per_second, std::max(0.0, p.eta_s));
+    }
+    // what holds a running job up (the store refusing writes), under the table
+    for (const auto& [name, p] : latest) {
+      if (p.state == JobState::kRunning && !p.message.empty())
+        out << fmt::format("{}: {}\n", name, p.message);
     }
     return kExitOk;
   } catch (const std::invalid_argument& error) {

@@ -69,7 +69,10 @@ void Coordinator::run(service::StopRequest& stop) {
   while (!stop.requested()) {
     // asleep until a message, a match, the stop guard, or the scheduler's next deadline
     dds_duration_t timeout = DDS_INFINITY;
-    if (const auto deadline = scheduler_.next_deadline()) {
+    std::optional<Clock::time_point> deadline = scheduler_.next_deadline();
+    // a store that refused a write is tried again at its time
+    if (store_fault_ && (!deadline || retry_at_ < *deadline)) deadline = retry_at_;
+    if (deadline) {
       const auto left =
           std::chrono::duration_cast<std::chrono::nanoseconds>(*deadline - Clock::now());
       timeout = std::max<dds_duration_t>(0, left.count());
@@ -82,7 +85,9 @@ void Coordinator::run(service::StopRequest& stop) {
       if (token == kControl) take_controls();
     }
     check_reachable();
-    apply(scheduler_.tick(Clock::now()));
+    // once the store takes writes again, at once what waited for it
+    while (apply(scheduler_.tick(Clock::now()))) {
+    }
   }
   apply(scheduler_.drain());
   spdlog::info("coordinator stopping; {} job(s) unfinished stay in the store",
@@ -200,22 +205,89 @@ void Coordinator::take_controls() {
   }
 }
 
-void Coordinator::apply(const Decisions& decisions) {
-  // results first, in one transaction for everything that arrived in this wake-up
-  if (!decisions.records.empty()) store_.record_outcomes(decisions.records);
-  for (const std::int64_t job_id : decisions.cancelled_jobs) store_.cancel(job_id);
+bool Coordinator::apply(Decisions decisions) {
+  // results first, in one transaction for everything that arrived in this wake-up (and what the
+  // store refused before)
+  std::move(decisions.records.begin(), decisions.records.end(), std::back_inserter(held_results_));
+  held_cancels_.insert(held_cancels_.end(), decisions.cancelled_jobs.begin(),
+                       decisions.cancelled_jobs.end());
+  const bool was_faulty = store_fault_.has_value();
   // hand-outs are in the store before their assignments are on the wire
-  if (!decisions.handouts.empty()) store_.mark_running(decisions.handouts);
-  for (const auto& assignment : decisions.assignments) {
-    const auto writer = assignment_writers_.find(assignment.worker);
-    if (writer == assignment_writers_.end()) {
-      spdlog::error("no assignment writer for worker {}; its lease re-assigns case {} of {}",
-                    assignment.worker, assignment.case_index, assignment.job);
+  const bool stored =
+      (!store_fault_ || Clock::now() >= retry_at_) && write_store(decisions.handouts);
+  if (!stored && !decisions.handouts.empty()) scheduler_.take_back(decisions.handouts);
+  if (stored) {
+    for (const auto& assignment : decisions.assignments) {
+      const auto writer = assignment_writers_.find(assignment.worker);
+      if (writer == assignment_writers_.end()) {
+        spdlog::error("no assignment writer for worker {}; its lease re-assigns case {} of {}",
+                      assignment.worker, assignment.case_index, assignment.job);
+        continue;
+      }
+      service::write(writer->second, assignment);
+    }
+  }
+  for (auto& progress : decisions.progress) {
+    // a job's end waits for its results to be in the store; until then it is running, held
+    if (!stored && service::is_terminal(progress.state)) {
+      service::Progress running = progress;
+      running.state = service::JobState::kRunning;
+      running.message = store_fault_.value_or("");
+      service::write(status_writer_, running);
+      held_endings_.push_back(std::move(progress));
       continue;
     }
-    service::write(writer->second, assignment);
+    service::write(status_writer_, progress);
   }
-  for (const auto& progress : decisions.progress) service::write(status_writer_, progress);
+  if (stored) {
+    for (const auto& ending : held_endings_) service::write(status_writer_, ending);
+    held_endings_.clear();
+  }
+  return was_faulty && stored;
+}
+
+bool Coordinator::write_store(const std::vector<store::Handout>& handouts) {
+  try {
+    if (!held_results_.empty()) store_.record_outcomes(held_results_);
+    held_results_.clear();
+    for (const std::int64_t job_id : held_cancels_) store_.cancel(job_id);
+    held_cancels_.clear();
+    if (!handouts.empty()) store_.mark_running(handouts);
+  } catch (const store::StoreError& error) {
+    enter_store_fault(error.what());
+    return false;
+  }
+  if (store_fault_) {
+    spdlog::info("the store takes writes again: what was held is committed; cases go out again");
+    store_fault_.reset();
+    scheduler_.set_store_fault(std::nullopt);
+  }
+  return true;
+}
+
+void Coordinator::enter_store_fault(const std::string& error) {
+  if (held_results_.size() > kMaxHeldResults)
+    throw store::StoreError(fmt::format(
+        "{}: {} results held in memory, past the bound of {}; stopping (they are lost and run "
+        "again when the job resumes)",
+        error, held_results_.size(), kMaxHeldResults));
+  // the wait between tries doubles from half a second to ten seconds
+  constexpr auto kFirstBackoff = std::chrono::milliseconds(500);
+  constexpr auto kLongestBackoff = std::chrono::seconds(10);
+  backoff_ = store_fault_ ? std::min<Clock::duration>(2 * backoff_, kLongestBackoff)
+                          : Clock::duration(kFirstBackoff);
+  retry_at_ = Clock::now() + backoff_;
+  const std::string reason = fmt::format(
+      "the store cannot be written ({}): {} result(s) held in memory (at most {}), no case handed "
+      "out; trying again in {:.1f} s",
+      error, held_results_.size(), kMaxHeldResults,
+      std::chrono::duration<double>(backoff_).count());
+  if (!store_fault_)
+    spdlog::error("{}", reason);
+  else
+    spdlog::warn("{}", reason);
+  store_fault_ = reason;
+  scheduler_.set_store_fault(reason);
 }
 
 }  // namespace crashsweep::coordinator

@@ -28,8 +28,16 @@ struct CoordinatorOptions {
 /// results and cancels, and carries out its decisions: results into the store in one
 /// transaction per wake-up, hand-outs marked before their assignments are written, progress on
 /// JobStatus. The store is the truth: started on a store with unfinished jobs, it resumes them.
+/// A store that refuses a write (its disk full) is a state, not a death: the results are held in
+/// memory (up to kMaxHeldResults, said in the log), no case is handed out, the jobs' progress
+/// says why, and the write is tried again with a backoff of 0.5 s doubling to 10 s; once it
+/// succeeds everything held is committed and the jobs go on, no case computed twice.
 class Coordinator {
  public:
+  /// The most results held in memory while the store refuses writes; past it the coordinator
+  /// stops (what it held is lost, and rerun when the job resumes).
+  static constexpr std::size_t kMaxHeldResults = 100000;
+
   /// Opens the store and DDS. Throws store::StoreError or transport::TransportError.
   explicit Coordinator(const CoordinatorOptions& options);
 
@@ -43,7 +51,13 @@ class Coordinator {
   void take_results();
   void take_controls();
   void check_reachable();
-  void apply(const Decisions& decisions);
+  /// Carries out `decisions`; returns true if the store has just taken writes again (the
+  /// scheduler is to be ticked once more at once: jobs may complete, cases go out).
+  bool apply(Decisions decisions);
+  /// Writes what is held and `handouts` to the store; false (and the fault entered, the
+  /// hand-outs taken back) if the store refused.
+  bool write_store(const std::vector<store::Handout>& handouts);
+  void enter_store_fault(const std::string& error);
 
   CoordinatorOptions options_;
   store::Store store_;
@@ -66,6 +80,14 @@ class Coordinator {
   transport::WaitSet waitset_;
   /// One assignment writer per worker, in that worker's partition.
   std::map<std::string, transport::Writer> assignment_writers_;
+  /// While the store refuses writes (a full disk): the results and cancels not yet stored, the
+  /// end of the jobs they finish (published once they are stored), and when to try again.
+  std::vector<store::ResultRecord> held_results_;
+  std::vector<std::int64_t> held_cancels_;
+  std::vector<service::Progress> held_endings_;
+  std::optional<std::string> store_fault_;
+  Clock::time_point retry_at_{};
+  Clock::duration backoff_{};
 };
 
 }  // namespace crashsweep::coordinator

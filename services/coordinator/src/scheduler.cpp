@@ -258,7 +258,34 @@ Scheduler::ActiveJob* Scheduler::next_job() {
   return nullptr;
 }
 
+void Scheduler::set_store_fault(std::optional<std::string> reason) {
+  if (reason == store_fault_) return;
+  store_fault_ = std::move(reason);
+  // every job says so at once (and again when it is over)
+  for (auto& [name, job] : jobs_) job.changed = true;
+}
+
+void Scheduler::take_back(const std::vector<store::Handout>& handouts) {
+  // the last hand-out first, each to the head of its queue: the queue is as it was before
+  for (auto handout = handouts.rbegin(); handout != handouts.rend(); ++handout) {
+    for (auto& [name, job] : jobs_) {
+      if (job.id != handout->job_id) continue;
+      const auto flight = job.flights.find(handout->case_index);
+      if (flight == job.flights.end() || flight->second.worker != handout->worker ||
+          flight->second.attempt != static_cast<std::uint32_t>(handout->attempt))
+        continue;
+      release(flight->second.worker);
+      job.flights.erase(flight);
+      --job.cases.at(handout->case_index).attempt;
+      job.queue.push_front(handout->case_index);
+      job.changed = true;
+    }
+  }
+}
+
 void Scheduler::assign(Clock::time_point now) {
+  // results that cannot be stored are held: no more cases go out until they are
+  if (store_fault_) return;
   const auto lease =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.lease_s));
   std::vector<KnownWorker*> eligible;
@@ -319,7 +346,7 @@ void Scheduler::publish(const ActiveJob& job, service::JobState state, const std
 void Scheduler::publish_progress(Clock::time_point now) {
   for (auto& [name, job] : jobs_) {
     if (!job.changed || now - job.published < options_.progress_interval) continue;
-    publish(job, service::JobState::kRunning, "", now);
+    publish(job, service::JobState::kRunning, store_fault_.value_or(""), now);
     job.published = now;
     job.changed = false;
   }

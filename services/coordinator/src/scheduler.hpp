@@ -76,6 +76,14 @@ class Scheduler {
   /// active here, its cases are dropped and it is published cancelled.
   void cancel(const store::JobSummary& job);
 
+  /// The store cannot be written (`reason` says why, and what is held), or can again (nothing):
+  /// while it cannot, no case is handed out and every active job's progress carries the reason.
+  void set_store_fault(std::optional<std::string> reason);
+
+  /// Hand-outs the store could not mark running (their assignments were never written): their
+  /// cases go back to the head of their queues as if never handed out, attempts as they were.
+  void take_back(const std::vector<store::Handout>& handouts);
+
   /// Expires leases, hands out cases and publishes due progress; returns everything decided
   /// since the last tick.
   Decisions tick(Clock::time_point now);
@@ -161,6 +169,7 @@ class Scheduler {
   std::map<std::string, KnownWorker> workers_;
   Decisions decisions_;
   Clock::time_point now_{};
+  std::optional<std::string> store_fault_;  ///< why the store cannot be written, if it cannot
 };
 
 }  // namespace crashsweep::coordinator
