@@ -12,6 +12,7 @@ endif()
 
 option(CRASHSWEEP_WERROR "Treat compiler warnings as errors" OFF)
 option(CRASHSWEEP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CRASHSWEEP_FUZZ "Build the libFuzzer targets (clang; with CRASHSWEEP_SANITIZE)" OFF)
 option(CRASHSWEEP_BUILD_TESTS "Build unit and integration tests" ON)
 option(CRASHSWEEP_BUILD_BENCH "Build benchmarks" ON)
 

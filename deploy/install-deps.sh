@@ -23,8 +23,8 @@ packages=(
   # crashsweep report: three.js for its 3-D replay (built into the program), and the browser
   # that tests the pages (headless Chromium driven through chromedriver)
   libjs-three chromium chromium-driver
-  # style checks; a compiler cache for repeated builds
-  clang-format clang-tidy ccache
+  # style checks; a compiler cache for repeated builds; clang with libFuzzer for the fuzz targets
+  clang-format clang-tidy ccache clang
   # scripts (run-clang-tidy, the thesis comparison)
   python3
 )

@@ -65,6 +65,16 @@ fi
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/sanitize -j "$jobs" -L 'unit|integration' --output-on-failure --timeout 600
 
+phase "fuzz targets (libFuzzer, clang, ASan + UBSan)"
+# the parsers of outside bytes, each for a fixed number of executions from its seed corpus
+# (tests/fuzz/); only the fuzz targets and their libraries are built with clang
+CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCRASHSWEEP_SANITIZE=ON -DCRASHSWEEP_FUZZ=ON -DCRASHSWEEP_BUILD_BENCH=OFF "${launcher[@]}" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" >/dev/null
+cmake --build build/fuzz -j "$jobs" --target fuzz_job_file fuzz_channel_csv fuzz_model_data fuzz_messages
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build/fuzz -j "$jobs" -L fuzz --output-on-failure --timeout 600
+
 phase "test suite"
 ctest --test-dir build/release -j "$jobs" --output-on-failure --timeout 600
 phase "done"

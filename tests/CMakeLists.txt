@@ -120,3 +120,7 @@ add_test(NAME faults.full_disk
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/faults/full_disk_test.sh $<TARGET_FILE:crashsweep>
     ${CMAKE_CURRENT_BINARY_DIR}/faults-full-disk 84)
 set_tests_properties(faults.full_disk PROPERTIES LABELS integration)
+
+if(CRASHSWEEP_FUZZ)
+  add_subdirectory(fuzz)
+endif()
