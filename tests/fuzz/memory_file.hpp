@@ -1,14 +1,13 @@
 #pragma once
 // A fuzz input as a file the readers under test open by path: an anonymous memory file
 // (memfd), reached through /proc/self/fd, gone when closed. Nothing touches the disk.
-#include <sys/mman.h>
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <sys/mman.h>
+#include <unistd.h>
 
 namespace crashsweep::fuzz {
 

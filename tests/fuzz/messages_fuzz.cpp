@@ -7,11 +7,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <fuzzer/FuzzedDataProvider.h>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <fuzzer/FuzzedDataProvider.h>
 
 #include <crashsweep/service/messages.hpp>
 
@@ -95,10 +94,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         s.lease_s = bytes.ConsumeFloatingPoint<double>();
         const std::size_t count = bytes.ConsumeIntegralInRange<std::size_t>(0, 24);
         for (std::size_t i = 0; i < count; ++i)
-          parameters.push_back({strings.next(),
-                                any_of<crashsweep_ParameterKind>(bytes, crashsweep_PARAM_TEXT),
-                                bytes.ConsumeFloatingPoint<double>(), bytes.ConsumeBool(),
-                                strings.next()});
+          parameters.push_back(
+              {strings.next(), any_of<crashsweep_ParameterKind>(bytes, crashsweep_PARAM_TEXT),
+               bytes.ConsumeFloatingPoint<double>(), bytes.ConsumeBool(), strings.next()});
         s.parameters._length = static_cast<std::uint32_t>(parameters.size());
         s.parameters._maximum = s.parameters._length;
         s.parameters._buffer = parameters.data();

@@ -20,11 +20,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   namespace sim = crashsweep::sim;
   try {
     switch (data[0] % 5) {
-      case 0: (void)sim::BodyModel::load(file.path()); break;
-      case 1: (void)sim::ContactTable::load(file.path()); break;
-      case 2: (void)sim::VehicleModel::load(file.path()); break;
-      case 3: (void)sim::PtwModel::load(file.path()); break;
-      default: (void)sim::SceneConstants::load(file.path()); break;
+      case 0:
+        (void)sim::BodyModel::load(file.path());
+        break;
+      case 1:
+        (void)sim::ContactTable::load(file.path());
+        break;
+      case 2:
+        (void)sim::VehicleModel::load(file.path());
+        break;
+      case 3:
+        (void)sim::PtwModel::load(file.path());
+        break;
+      default:
+        (void)sim::SceneConstants::load(file.path());
+        break;
     }
   } catch (const crashsweep::datafile::DataFileError&) {
     // the one way a bad data file is refused

@@ -345,6 +345,7 @@ TEST(Service, ABackupTakenMidJobPassesTheCheckAndDamagedStoresAreRefusedUntouche
   }
 }
 
+// domain 85: not 78, the CI regression gate's (ctest runs them side by side)
 TEST(Service, DiffNamesWhatMovedBetweenTwoStoresAndRunFitsTheCgroupsCpus) {
   const TempDir dir;
   // a cgroup that allows one CPU: run takes one worker
@@ -359,7 +360,7 @@ TEST(Service, DiffNamesWhatMovedBetweenTwoStoresAndRunFitsTheCgroupsCpus) {
                                "[sweep]\nimpact_speed_mps = [" +
                                    speeds + "]\n");
     return run_process({CRASHSWEEP_BINARY, "run", job.string(), "--store", store.string(),
-                        "--domain", domain(18), "--junit", (dir.path() / (name + ".xml")).string()},
+                        "--domain", domain(25), "--junit", (dir.path() / (name + ".xml")).string()},
                        dir.path());
   };
   const auto a = dir.path() / "a.db";
@@ -562,20 +563,32 @@ TEST(Service, APoisonCaseFailsAfterItsThirdLostWorkerAndThePoolSurvives) {
   workers.push_back(std::make_unique<ServiceProcess>(pool.worker(), pool.log));
   ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
 
-  // every worker that takes the poison case is killed while it runs it, and a fresh one joins,
-  // as a case that crashes its worker would do
+  // every worker that takes the poison case is killed while it runs it (its start in the
+  // worker's log: a case handed out may still wait behind another), and a fresh one joins, as a
+  // case that crashes its worker would do
   int killed = 0;
   for (int round = 0; round < 5; ++round) {
     std::optional<std::string> taker;
+    std::int64_t attempt = 0;
     ASSERT_TRUE(wait_for(
         [&] {
           const store::CaseRow row = row_of(pool.store, "poison", poison);
-          if (row.status == "running") taker = row.worker;
+          if (row.status == "running") {
+            taker = row.worker;
+            attempt = row.attempt;
+          }
           return taker.has_value() || (row.status != "pending" && row.status != "running");
         },
         std::chrono::seconds(60)))
         << testing::read_text(pool.log);
     if (!taker) break;  // the case has ended
+    const std::string started =
+        fmt::format("worker {}: poison case {} (attempt {}) started", *taker, poison, attempt);
+    ASSERT_TRUE(
+        wait_for([&] { return testing::read_text(pool.log).find(started) != std::string::npos; },
+                 std::chrono::seconds(60)))
+        << started << "\n"
+        << testing::read_text(pool.log);
     const auto victim = std::find_if(workers.begin(), workers.end(), [&](const auto& w) {
       return w->alive() && worker_id(*w) == *taker;
     });

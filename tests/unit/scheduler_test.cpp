@@ -103,19 +103,27 @@ TEST(Scheduler, ACaseThatLosesItsWorkerEveryTimeFailsAtTheLimitAndTheJobGoesOn) 
     const std::string id = "w" + std::to_string(round);
     add_worker(scheduler, id, 1);
     const Decisions handed = scheduler.tick(kStart + std::chrono::seconds(round));
-    for (const auto& a : handed.assignments) {
-      if (a.case_index == 1) scheduler.result(result_of(a));
-    }
+    // case 1 waits in the same worker's queue behind case 0 every time: a bystander
+    const bool has_case_1 = std::any_of(handed.assignments.begin(), handed.assignments.end(),
+                                        [](const auto& a) { return a.case_index == 1; });
+    EXPECT_TRUE(has_case_1) << "round " << round;
     const bool has_case_0 = std::any_of(handed.assignments.begin(), handed.assignments.end(),
                                         [](const auto& a) { return a.case_index == 0; });
     ASSERT_TRUE(has_case_0) << "round " << round;
     scheduler.worker_lost(id, "lost liveliness");
     ++lost;
   }
+  // the bystander was never counted: it goes out a fourth time and ends ok
+  add_worker(scheduler, "w3", 1);
+  const Decisions last = scheduler.tick(kStart + 9s);
+  ASSERT_EQ(last.assignments.size(), 1U);
+  EXPECT_EQ(last.assignments[0].case_index, 1U);
+  EXPECT_EQ(last.assignments[0].attempt, 4U);
+  scheduler.result(result_of(last.assignments[0]));
   const Decisions end = scheduler.tick(kStart + 10s);
   // case 0 ended failed on its third loss, never handed out a fourth time; case 1 is ok
   const store::ResultRecord* failed = nullptr;
-  for (const auto& record : end.records) {
+  for (const auto& record : last.records) {
     if (record.case_index == 0) failed = &record;
   }
   ASSERT_NE(failed, nullptr);

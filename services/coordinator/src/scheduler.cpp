@@ -82,14 +82,26 @@ void Scheduler::worker_lost(const std::string& id, const char* why) {
   if (found == workers_.end() || !found->second.alive) return;
   found->second.alive = false;
   found->second.reachable = false;
+  // the worker ran its oldest cases, one per slot; the others waited in its queue: only the
+  // running ones count as having lost their worker (a bystander queued beside a poison case is
+  // not failed with it)
+  std::vector<std::uint64_t> handed;
+  for (const auto& [name, job] : jobs_)
+    for (const auto& [index, flight] : job.flights)
+      if (flight.worker == id) handed.push_back(flight.order);
+  std::sort(handed.begin(), handed.end());
+  const std::size_t slots = found->second.info.slots;
+  const std::uint64_t last_running =
+      handed.empty() ? 0 : handed[std::min(std::max<std::size_t>(slots, 1), handed.size()) - 1];
   std::size_t requeued = 0;
   for (auto& [name, job] : jobs_) {
-    std::vector<std::int64_t> theirs;
+    std::vector<std::pair<std::int64_t, bool>> theirs;
     for (const auto& [index, flight] : job.flights) {
-      if (flight.worker == id) theirs.push_back(index);
+      if (flight.worker == id) theirs.emplace_back(index, flight.order <= last_running);
     }
     // pushed to the front in reverse, so they go out again in case order
-    for (auto index = theirs.rbegin(); index != theirs.rend(); ++index) requeue(job, *index, why);
+    for (auto it = theirs.rbegin(); it != theirs.rend(); ++it)
+      requeue(job, it->first, why, it->second);
     requeued += theirs.size();
   }
   found->second.in_flight = 0;
@@ -102,21 +114,23 @@ void Scheduler::release(const std::string& id) {
     --worker->second.in_flight;
 }
 
-void Scheduler::requeue(ActiveJob& job, std::int64_t case_index, const char* why) {
+void Scheduler::requeue(ActiveJob& job, std::int64_t case_index, const char* why,
+                        bool worker_lost) {
   const auto flight = job.flights.find(case_index);
   if (flight == job.flights.end()) return;
   release(flight->second.worker);
   job.changed = true;
-  // a case that has lost a worker on every hand-out is likely what kills them: it ends failed
-  if (flight->second.attempt >= options_.max_attempts) {
+  CaseEntry& entry = job.cases.at(case_index);
+  if (worker_lost) ++entry.losses;
+  // a case that loses worker after worker is likely what kills them: it ends failed
+  if (entry.losses >= options_.max_attempts) {
     store::ResultRecord record;
     record.job_id = job.id;
     record.case_index = case_index;
     record.attempt = flight->second.attempt;
     record.worker = flight->second.worker;
     record.outcome.status = study::CaseStatus::kFailed;
-    record.outcome.message =
-        fmt::format("lost {} workers while running this case", flight->second.attempt);
+    record.outcome.message = fmt::format("lost {} workers while running this case", entry.losses);
     spdlog::error("job {} case {} failed: {} (the last {}: {})", job.name, case_index,
                   record.outcome.message, flight->second.worker, why);
     job.flights.erase(flight);
@@ -229,7 +243,7 @@ void Scheduler::expire_leases(Clock::time_point now) {
       if (flight.deadline < now) expired.push_back(index);
     }
     for (auto index = expired.rbegin(); index != expired.rend(); ++index)
-      requeue(job, *index, "lease expired");
+      requeue(job, *index, "lease expired", false);
   }
 }
 
@@ -304,7 +318,7 @@ void Scheduler::assign(Clock::time_point now) {
       job->queue.pop_front();
       CaseEntry& entry = job->cases.at(index);
       ++entry.attempt;
-      job->flights[index] = Flight{worker->info.id, entry.attempt, now + lease};
+      job->flights[index] = Flight{worker->info.id, entry.attempt, now + lease, handed_out_++};
       ++worker->in_flight;
       job->changed = true;
       decisions_.handouts.push_back({job->id, index, worker->info.id, entry.attempt});

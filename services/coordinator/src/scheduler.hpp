@@ -17,9 +17,11 @@ using Clock = std::chrono::steady_clock;
 
 struct SchedulerOptions {
   double lease_s = 60.0;  ///< a case not reported within this is handed out again
-  /// A case whose worker is lost (or whose lease runs out) on this many hand-outs ends failed
-  /// ("lost N workers while running this case") instead of going out again: a poison case that
-  /// kills every worker that takes it does not take the whole pool down.
+  /// A case whose worker is lost (its liveliness gone) this many times ends failed ("lost N
+  /// workers while running this case") instead of going out again: a poison case that kills
+  /// every worker that takes it does not take the whole pool down. A lease running out is no
+  /// loss (the worker may only be slow) and does not count; the count starts again when a
+  /// coordinator restarts.
   std::uint32_t max_attempts = 3;
   std::string model_version;  ///< only workers of this version get cases
   /// How often a running job's progress goes out at most.
@@ -119,11 +121,13 @@ class Scheduler {
     std::string worker;
     std::uint32_t attempt = 0;
     Clock::time_point deadline;
+    std::uint64_t order = 0;  ///< hand-outs before it (which of a worker's cases came first)
   };
   struct CaseEntry {
     study::CaseParameters parameters;
     std::string key;
     std::uint32_t attempt = 0;  // hand-outs so far
+    std::uint32_t losses = 0;   // hand-outs whose worker was lost (here, since the start)
   };
   struct ActiveJob {
     std::int64_t id = 0;
@@ -157,7 +161,9 @@ class Scheduler {
   void publish_progress(Clock::time_point now);
   void publish(const ActiveJob& job, service::JobState state, const std::string& message,
                Clock::time_point now);
-  void requeue(ActiveJob& job, std::int64_t case_index, const char* why);
+  /// Puts a handed-out case back at the head of its queue; `worker_lost`: its worker is gone
+  /// (counted against max_attempts), not only late.
+  void requeue(ActiveJob& job, std::int64_t case_index, const char* why, bool worker_lost);
   void release(const std::string& worker);
   [[nodiscard]] bool candidate(const KnownWorker& worker) const;
   ActiveJob* next_job();
@@ -170,6 +176,7 @@ class Scheduler {
   Decisions decisions_;
   Clock::time_point now_{};
   std::optional<std::string> store_fault_;  ///< why the store cannot be written, if it cannot
+  std::uint64_t handed_out_ = 0;            ///< hand-outs so far, of every job
 };
 
 }  // namespace crashsweep::coordinator
