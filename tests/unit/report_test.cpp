@@ -1,6 +1,8 @@
 // The report's pieces that need no browser: key frames, escaping, the rerun check.
-#include <regex>
+#include <algorithm>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -20,26 +22,40 @@ sim::PoseRecording one_cube() {
   return recording;
 }
 
+// the value of attribute `name` of the first element that starts with `element` and contains
+// `marker` (std::regex is avoided: GCC 12 warns inside it under the sanitizers)
+std::string attribute(const std::string& svg, const std::string& element, const std::string& marker,
+                      const std::string& name) {
+  for (std::size_t at = svg.find(element); at != std::string::npos;
+       at = svg.find(element, at + 1)) {
+    const std::string tag = svg.substr(at, svg.find('>', at) - at);
+    if (tag.find(marker) == std::string::npos) continue;
+    const std::size_t start = tag.find(name + "=\"");
+    if (start == std::string::npos) continue;
+    const std::size_t from = start + name.size() + 2;
+    return tag.substr(from, tag.find('"', from) - from);
+  }
+  return "";
+}
+
 TEST(KeyFrames, ACubeSeenFromTheSideIsASquareAsWideAsTheScaleBar) {
   const std::string svg = key_frames_svg(one_cube(), {{"start", 0.0}}, KeyView::kSide);
-  std::smatch polygon;
-  ASSERT_TRUE(std::regex_search(svg, polygon, std::regex("<polygon points=\"([^\"]+)\"")));
+  const std::string points = attribute(svg, "<polygon", "points", "points");
+  ASSERT_FALSE(points.empty()) << svg;
   // four corners (the hull of the eight projected ones)
-  const std::string points = polygon[1];
   EXPECT_EQ(std::count(points.begin(), points.end(), ','), 4);
   double low = 1e9;
   double high = -1e9;
-  std::regex pair("([-0-9.]+),([-0-9.]+)");
-  for (auto it = std::sregex_iterator(points.begin(), points.end(), pair);
-       it != std::sregex_iterator(); ++it) {
-    low = std::min(low, std::stod((*it)[1]));
-    high = std::max(high, std::stod((*it)[1]));
+  std::istringstream pairs(points);
+  for (std::string pair; pairs >> pair;) {
+    const double x = std::stod(pair.substr(0, pair.find(',')));
+    low = std::min(low, x);
+    high = std::max(high, x);
   }
-  std::smatch bar;
-  ASSERT_TRUE(std::regex_search(svg, bar,
-                                std::regex("<line x1=\"([-0-9.]+)\" x2=\"([-0-9.]+)\" "
-                                           "y1=\"([-0-9.]+)\" y2=\"\\3\" stroke=\"#000\"")));
-  EXPECT_NEAR(high - low, std::stod(bar[2]) - std::stod(bar[1]), 0.2);
+  // the 1 m scale bar: a black line
+  const double bar_from = std::stod(attribute(svg, "<line", "stroke=\"#000\"", "x1"));
+  const double bar_to = std::stod(attribute(svg, "<line", "stroke=\"#000\"", "x2"));
+  EXPECT_NEAR(high - low, bar_to - bar_from, 0.2);
   // the road's line at z = 0 is the cube's bottom edge
   EXPECT_NE(svg.find("stroke=\"#555\""), std::string::npos);
 }
