@@ -41,7 +41,8 @@ git ls-files -co --exclude-standard -- '*.cpp' '*.hpp' '*.h' | xargs clang-forma
 tidy_pid=""
 if [ "${CRASHSWEEP_TIDY:-${CI:-}}" = "1" ] || [ "${CI:-}" = "true" ]; then
   phase "clang-tidy (in the background) and"
-  git ls-files -co --exclude-standard -- '*.cpp' | xargs python3 deploy/tidy.py build/release \
+  # the fuzz targets are built only by the clang fuzz build below, not in build/release
+  git ls-files -co --exclude-standard -- '*.cpp' ':!tests/fuzz/*' | xargs python3 deploy/tidy.py build/release \
     >build/release/clang-tidy.log 2>&1 &
   tidy_pid=$!
 fi
@@ -72,6 +73,10 @@ CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWit
   -DCRASHSWEEP_SANITIZE=ON -DCRASHSWEEP_FUZZ=ON -DCRASHSWEEP_BUILD_BENCH=OFF "${launcher[@]}" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" >/dev/null
 cmake --build build/fuzz -j "$jobs" --target fuzz_job_file fuzz_channel_csv fuzz_model_data fuzz_messages
+if [ -n "$tidy_pid" ]; then
+  # the fuzz targets' own sources, by the compile commands of the build that has them
+  python3 deploy/tidy.py build/fuzz tests/fuzz/*.cpp >&2
+fi
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/fuzz -j "$jobs" -L fuzz --output-on-failure --timeout 600
 

@@ -8,7 +8,9 @@
 
 #include "memory_file.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+// the name libFuzzer calls
+extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
+    const std::uint8_t* data, std::size_t size) {
   const crashsweep::fuzz::MemoryFile file(data, size, "channels.csv");
   crashsweep::channels::ChannelFileRules rules;  // any data columns, as criteria reads them
   try {

@@ -8,7 +8,9 @@
 #include <crashsweep/datafile/toml_fields.hpp>
 #include <crashsweep/study/job_file.hpp>
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+// the name libFuzzer calls
+extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
+    const std::uint8_t* data, std::size_t size) {
   // the names the model data give (the vehicles), as a coordinator checks them
   static const crashsweep::study::KnownNames known{{"vehicle", {"van", "estate", "none"}},
                                                    {"impactor", {"adult", "child"}}};

@@ -39,7 +39,9 @@ Enum any_of(FuzzedDataProvider& bytes, int last) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+// the name libFuzzer calls
+extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
+    const std::uint8_t* data, std::size_t size) {
   namespace service = crashsweep::service;
   FuzzedDataProvider bytes(data, size);
   Strings strings(bytes);

@@ -14,7 +14,9 @@
 
 #include "memory_file.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+// the name libFuzzer calls
+extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
+    const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const crashsweep::fuzz::MemoryFile file(data + 1, size - 1, "model.toml");
   namespace sim = crashsweep::sim;

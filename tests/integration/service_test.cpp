@@ -312,7 +312,8 @@ TEST(Service, ABackupTakenMidJobPassesTheCheckAndDamagedStoresAreRefusedUntouche
 
   // damaged copies: cut in half, garbage over a page, not a database at all
   const std::string sound = file_bytes(backup);
-  ASSERT_GT(sound.size(), 3U * 4096U) << "the store is too small to damage a page of it";
+  constexpr std::size_t kPage = 4096;  // SQLite's default page size
+  ASSERT_GT(sound.size(), 3 * kPage) << "the store is too small to damage a page of it";
   const auto write_bytes = [&](const std::filesystem::path& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
   };
@@ -320,7 +321,8 @@ TEST(Service, ABackupTakenMidJobPassesTheCheckAndDamagedStoresAreRefusedUntouche
   write_bytes(truncated, sound.substr(0, sound.size() / 2));
   const auto garbage = dir.path() / "garbage.db";
   std::string scrambled = sound;
-  for (std::size_t i = 4096; i < 2 * 4096; ++i) scrambled[i] = static_cast<char>(0xA5 ^ (i & 0xff));
+  for (std::size_t i = kPage; i < 2 * kPage; ++i)
+    scrambled[i] = static_cast<char>(0xA5 ^ (i & 0xff));
   write_bytes(garbage, scrambled);
   const auto text = dir.path() / "text.db";
   write_bytes(text, "name,hic15\nvan,1667\n");
