@@ -998,9 +998,13 @@ TEST(Service, ACoordinatorKilledUnderRunEndsRunWithCodeFourAndTheNextRunResumes)
       std::chrono::seconds(60)))
       << testing::read_text(output);
   pid_t coordinator = -1;
-  for (const pid_t child : children_of(run.pid()))
+  std::vector<pid_t> workers;
+  for (const pid_t child : children_of(run.pid())) {
     if (program_of(child) == "crashsweep-coordinator") coordinator = child;
+    if (program_of(child) == "crashsweep-worker") workers.push_back(child);
+  }
   ASSERT_GT(coordinator, 0) << "run has no coordinator child";
+  ASSERT_EQ(workers.size(), 2U) << "run should have two worker children";
   ASSERT_EQ(::kill(coordinator, SIGKILL), 0);
   const auto killed_at = Clock::now();
   const int code = run.wait();
@@ -1010,8 +1014,9 @@ TEST(Service, ACoordinatorKilledUnderRunEndsRunWithCodeFourAndTheNextRunResumes)
   EXPECT_NE(said.find(fmt::format("the coordinator (pid {}) was killed by signal 9", coordinator)),
             std::string::npos)
       << said;
-  // the workers went with it: none of run's children is left
-  EXPECT_TRUE(children_of(run.pid()).empty());
+  // the workers went with it
+  EXPECT_TRUE(wait_for([&] { return std::all_of(workers.begin(), workers.end(), gone); },
+                       std::chrono::seconds(5)));
   std::cout << fmt::format(
       "[coordinator killed under run] run exited {} with code {} {:.2f} s "
       "after the kill\n",
@@ -1028,6 +1033,44 @@ TEST(Service, ACoordinatorKilledUnderRunEndsRunWithCodeFourAndTheNextRunResumes)
   EXPECT_EQ(t.completed, static_cast<std::size_t>(cases));
   EXPECT_NE(again.err.find(fmt::format("{} reused", finished_before)), std::string::npos)
       << again.err;
+}
+
+TEST(Service, EveryWorkerKilledUnderRunEndsRunWithCodeFour) {
+  const TempDir dir;
+  const auto store = dir.path() / "store.db";
+  const auto output = dir.path() / "run.out";
+  const auto job = dir.write("orphan.toml", slow_job("orphan", 4));
+  ServiceProcess run({CRASHSWEEP_BINARY, "run", job.string(), "--workers", "2", "--store",
+                      store.string(), "--domain", domain(26)},
+                     output);
+  ASSERT_TRUE(wait_for(
+      [&] {
+        try {
+          const auto rows = rows_of(store, "orphan");
+          return std::any_of(rows.begin(), rows.end(),
+                             [](const auto& row) { return row.status == "running"; });
+        } catch (const std::exception&) {
+          return false;
+        }
+      },
+      std::chrono::seconds(60)))
+      << testing::read_text(output);
+  std::vector<pid_t> workers;
+  pid_t coordinator = -1;
+  for (const pid_t child : children_of(run.pid())) {
+    if (program_of(child) == "crashsweep-worker") workers.push_back(child);
+    if (program_of(child) == "crashsweep-coordinator") coordinator = child;
+  }
+  ASSERT_GT(coordinator, 0) << "run has no coordinator child";
+  ASSERT_EQ(workers.size(), 2U) << "run should have two worker children";
+  for (const pid_t worker : workers) ASSERT_EQ(::kill(worker, SIGKILL), 0);
+  const int code = run.wait();
+  const std::string said = testing::read_text(output);
+  EXPECT_EQ(code, 4) << said;
+  EXPECT_NE(said.find("every worker (the last, pid "), std::string::npos) << said;
+  EXPECT_NE(said.find("was killed by signal 9"), std::string::npos) << said;
+  // the coordinator went with them
+  EXPECT_TRUE(wait_for([&] { return gone(coordinator); }, std::chrono::seconds(5)));
 }
 
 TEST(Service, RunStopsItsChildrenOnCtrlCAndTheyStopWhenItDies) {
