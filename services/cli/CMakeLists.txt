@@ -47,7 +47,7 @@ target_include_directories(crashsweep_report PUBLIC src/report PRIVATE ${CMAKE_C
 set_source_files_properties(src/report/report_command.cpp PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 target_link_libraries(crashsweep_report
   PUBLIC crashsweep_runner crashsweep_store crashsweep_criteria
-  PRIVATE crashsweep_cli_commands crashsweep_service crashsweep_process crashsweep_study
+  PRIVATE crashsweep_cli_commands crashsweep_service_commands crashsweep_service crashsweep_process crashsweep_study
     crashsweep_datafile nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen)
 crashsweep_apply_warnings(crashsweep_report)
 

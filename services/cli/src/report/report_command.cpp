@@ -4,7 +4,6 @@
 #include <atomic>
 #include <charconv>
 #include <mutex>
-#include <optional>
 #include <ostream>
 #include <set>
 #include <thread>
@@ -23,6 +22,7 @@
 #include "case_page.hpp"
 #include "job_page.hpp"
 #include "output_file.hpp"
+#include "query_command.hpp"
 #include "report_assets.hpp"
 
 namespace crashsweep::cli {
@@ -155,67 +155,50 @@ int run_report(const ReportOptions& options, std::ostream& out, std::ostream& er
     err << "crashsweep report: give --out DIR\n";
     return kExitInvalidInput;
   }
-  if (!std::filesystem::exists(options.store)) {
-    err << "crashsweep report: no store at " << options.store.string() << '\n';
-    return kExitInvalidInput;
-  }
-  try {
-    const criteria::BandSet& bands = criteria::band_set(options.bands);
-    if (study::find_metric(options.metric) == nullptr)
-      throw std::invalid_argument(fmt::format("--metric {}: no such metric", options.metric));
-    const store::Store store(options.store, store::StoreOptions{.read_only = true});
-    std::optional<store::JobSummary> job;
-    if (options.job.empty()) {
-      const auto all = store.jobs();
-      if (!all.empty()) job = all.back();
-    } else {
-      job = store.job(options.job);
-    }
-    if (!job) {
-      err << "crashsweep report: " << options.store.string() << ": no job "
-          << (options.job.empty() ? "in the store" : options.job) << '\n';
-      return kExitInvalidInput;
-    }
-    const std::vector<store::CaseRow> rows = store.rows(job->id, false);
-    std::vector<store::CaseRow> chosen = select_cases(rows, options.cases, options.metric, *job);
-    JobPageContext context;
-    context.stored_model_version = store.model_version(job->id);
-    context.build_model_version = service::model_version();
-    context.sampled = sampled_parameters(store, *job);
-    context.metric = options.metric;
+  int code = kExitOk;
+  // the store opened, the job found and the errors told as every reader of the store does
+  const int framed = print_from_store_job(
+      "report", options.store, options.job,
+      [&](const store::Store& store, const store::JobSummary& job) {
+        const criteria::BandSet& bands = criteria::band_set(options.bands);
+        if (study::find_metric(options.metric) == nullptr)
+          throw std::invalid_argument(fmt::format("--metric {}: no such metric", options.metric));
+        const std::vector<store::CaseRow> rows = store.rows(job.id, false);
+        std::vector<store::CaseRow> chosen = select_cases(rows, options.cases, options.metric, job);
+        JobPageContext context;
+        context.stored_model_version = store.model_version(job.id);
+        context.build_model_version = service::model_version();
+        context.sampled = sampled_parameters(store, job);
+        context.metric = options.metric;
 
-    const unsigned threads = options.threads > 0 ? options.threads : process::usable_cpus();
-    const std::vector<ReportCase> cases =
-        rerun(*job, std::move(chosen), threads, options.progress, err);
-    write_assets(options.out);
-    for (const ReportCase& c : cases) write_case_page(options.out, *job, c, bands);
-    write_job_page(options.out, *job, rows, cases, bands, context);
+        const unsigned threads = options.threads > 0 ? options.threads : process::usable_cpus();
+        const std::vector<ReportCase> cases =
+            rerun(job, std::move(chosen), threads, options.progress, err);
+        try {
+          write_assets(options.out);
+          for (const ReportCase& c : cases) write_case_page(options.out, job, c, bands);
+          write_job_page(options.out, job, rows, cases, bands, context);
+        } catch (const std::runtime_error& error) {
+          // an output that cannot be written is bad input, as a bad option is
+          throw std::invalid_argument(error.what());
+        }
 
-    std::size_t differing = 0;
-    for (const ReportCase& c : cases) {
-      if (c.differences.empty()) continue;
-      ++differing;
-      err << fmt::format("crashsweep report: case {} differs from the store: {}\n",
-                         c.stored.case_index, c.differences.front());
-    }
-    out << fmt::format("{}: {} cases, {} with a page, {}\n", (options.out / "index.html").string(),
-                       rows.size(), cases.size(),
-                       differing == 0 ? std::string("every rerun equals its stored result")
-                                      : fmt::format("{} reruns differ from the store", differing));
-    return differing == 0 ? kExitOk : kExitCasesFailed;
-  } catch (const std::invalid_argument& error) {
-    err << "crashsweep report: " << error.what() << '\n';
-    return kExitInvalidInput;
-  } catch (const store::UnusableStore& error) {
-    err << "crashsweep report: " << error.what() << '\n';
-    return kExitInvalidInput;
-  } catch (const store::StoreError& error) {
-    err << "crashsweep report: " << error.what() << '\n';
-    return kExitServiceUnavailable;
-  } catch (const std::runtime_error& error) {
-    err << "crashsweep report: " << error.what() << '\n';
-    return kExitInvalidInput;
-  }
+        std::size_t differing = 0;
+        for (const ReportCase& c : cases) {
+          if (c.differences.empty()) continue;
+          ++differing;
+          err << fmt::format("crashsweep report: case {} differs from the store: {}\n",
+                             c.stored.case_index, c.differences.front());
+        }
+        if (differing > 0) code = kExitCasesFailed;
+        return fmt::format("{}: {} cases, {} with a page, {}\n",
+                           (options.out / "index.html").string(), rows.size(), cases.size(),
+                           differing == 0
+                               ? std::string("every rerun equals its stored result")
+                               : fmt::format("{} reruns differ from the store", differing));
+      },
+      out, err);
+  return framed != kExitOk ? framed : code;
 }
 
 }  // namespace crashsweep::cli
