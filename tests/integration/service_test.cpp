@@ -975,6 +975,32 @@ std::string program_of(pid_t pid) {
   return std::filesystem::read_symlink(fmt::format("/proc/{}/exe", pid), error).filename().string();
 }
 
+// whether the store at `path` shows a case of `job` running (false while the coordinator has not
+// created the store or the job yet)
+bool a_case_runs(const std::filesystem::path& path, const std::string& job) {
+  try {
+    const auto rows = rows_of(path, job);
+    return std::any_of(rows.begin(), rows.end(),
+                       [](const auto& row) { return row.status == "running"; });
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// the services `run` (process `pid`) started
+struct RunChildren {
+  pid_t coordinator = -1;
+  std::vector<pid_t> workers;
+};
+RunChildren run_children(pid_t pid) {
+  RunChildren children;
+  for (const pid_t child : children_of(pid)) {
+    if (program_of(child) == "crashsweep-coordinator") children.coordinator = child;
+    if (program_of(child) == "crashsweep-worker") children.workers.push_back(child);
+  }
+  return children;
+}
+
 TEST(Service, ACoordinatorKilledUnderRunEndsRunWithCodeFourAndTheNextRunResumes) {
   const TempDir dir;
   const auto store = dir.path() / "store.db";
@@ -985,24 +1011,11 @@ TEST(Service, ACoordinatorKilledUnderRunEndsRunWithCodeFourAndTheNextRunResumes)
                       store.string(), "--domain", domain(22)},
                      output);
   // once a case is running, the coordinator `run` started is killed
-  ASSERT_TRUE(wait_for(
-      [&] {
-        try {
-          const auto rows = rows_of(store, "dies");
-          return std::any_of(rows.begin(), rows.end(),
-                             [](const auto& row) { return row.status == "running"; });
-        } catch (const std::exception&) {
-          return false;  // no store or no job yet
-        }
-      },
-      std::chrono::seconds(60)))
+  ASSERT_TRUE(wait_for([&] { return a_case_runs(store, "dies"); }, std::chrono::seconds(60)))
       << testing::read_text(output);
-  pid_t coordinator = -1;
-  std::vector<pid_t> workers;
-  for (const pid_t child : children_of(run.pid())) {
-    if (program_of(child) == "crashsweep-coordinator") coordinator = child;
-    if (program_of(child) == "crashsweep-worker") workers.push_back(child);
-  }
+  const RunChildren children = run_children(run.pid());
+  const pid_t coordinator = children.coordinator;
+  const std::vector<pid_t>& workers = children.workers;
   ASSERT_GT(coordinator, 0) << "run has no coordinator child";
   ASSERT_EQ(workers.size(), 2U) << "run should have two worker children";
   ASSERT_EQ(::kill(coordinator, SIGKILL), 0);
@@ -1043,24 +1056,11 @@ TEST(Service, EveryWorkerKilledUnderRunEndsRunWithCodeFour) {
   ServiceProcess run({CRASHSWEEP_BINARY, "run", job.string(), "--workers", "2", "--store",
                       store.string(), "--domain", domain(26)},
                      output);
-  ASSERT_TRUE(wait_for(
-      [&] {
-        try {
-          const auto rows = rows_of(store, "orphan");
-          return std::any_of(rows.begin(), rows.end(),
-                             [](const auto& row) { return row.status == "running"; });
-        } catch (const std::exception&) {
-          return false;
-        }
-      },
-      std::chrono::seconds(60)))
+  ASSERT_TRUE(wait_for([&] { return a_case_runs(store, "orphan"); }, std::chrono::seconds(60)))
       << testing::read_text(output);
-  std::vector<pid_t> workers;
-  pid_t coordinator = -1;
-  for (const pid_t child : children_of(run.pid())) {
-    if (program_of(child) == "crashsweep-worker") workers.push_back(child);
-    if (program_of(child) == "crashsweep-coordinator") coordinator = child;
-  }
+  const RunChildren children = run_children(run.pid());
+  const pid_t coordinator = children.coordinator;
+  const std::vector<pid_t>& workers = children.workers;
   ASSERT_GT(coordinator, 0) << "run has no coordinator child";
   ASSERT_EQ(workers.size(), 2U) << "run should have two worker children";
   for (const pid_t worker : workers) ASSERT_EQ(::kill(worker, SIGKILL), 0);
@@ -1082,18 +1082,7 @@ TEST(Service, RunStopsItsChildrenOnCtrlCAndTheyStopWhenItDies) {
     ServiceProcess run({CRASHSWEEP_BINARY, "run", job.string(), "--workers", "1", "--store",
                         store.string(), "--domain", domain(offset++)},
                        dir.path() / "run.log");
-    ASSERT_TRUE(wait_for(
-        [&] {
-          try {
-            for (const auto& row : rows_of(store, "stop")) {
-              if (row.status == "running") return true;
-            }
-          } catch (const std::exception&) {
-            // the coordinator has not created the store or the job yet
-          }
-          return false;
-        },
-        std::chrono::seconds(60)))
+    ASSERT_TRUE(wait_for([&] { return a_case_runs(store, "stop"); }, std::chrono::seconds(60)))
         << testing::read_text(dir.path() / "run.log");
     const std::vector<pid_t> children = children_of(run.pid());
     ASSERT_EQ(children.size(), 2U) << "a coordinator and one worker";
