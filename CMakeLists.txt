@@ -19,6 +19,13 @@ option(CRASHSWEEP_BUILD_BENCH "Build benchmarks" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CrashsweepWarnings)
 
+# the build tree has the installed layout: every program in bin/, the data in share/crashsweep/
+# (staged from the source tree at build time), so a program finds its files from its own
+# location the same way in a build and in an install, and never in the source tree
+include(GNUInstallDirs)
+set(CRASHSWEEP_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/crashsweep)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode>=0.16)
 find_package(CycloneDDS 0.10 REQUIRED)
@@ -39,6 +46,8 @@ set(CRASHSWEEP_MODEL_SOURCE_DIRS common/runner common/sim common/planar common/c
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(services)
+# the data staged into the build tree, and what `cmake --install` and the Debian package hold
+include(CrashsweepInstall)
 
 if(CRASHSWEEP_BUILD_TESTS)
   enable_testing()

@@ -1,3 +1,4 @@
+add_subdirectory(layout)
 add_subdirectory(datafile)
 add_subdirectory(criteria)
 add_subdirectory(channels)

@@ -5,8 +5,8 @@ cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build/release -j "$(nproc)"
-build/release/tests/bench/crashsweep_criteria_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-build/release/tests/bench/crashsweep_body_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-build/release/tests/bench/crashsweep_crash_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-build/release/tests/bench/crashsweep_ride_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-CYCLONEDDS_URI="file://$PWD/deploy/cyclonedds/loopback.xml" build/release/tests/bench/crashsweep_service_bench
+build/release/bin/crashsweep_criteria_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+build/release/bin/crashsweep_body_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+build/release/bin/crashsweep_crash_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+build/release/bin/crashsweep_ride_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+CYCLONEDDS_URI="file://$PWD/deploy/cyclonedds/loopback.xml" build/release/bin/crashsweep_service_bench

@@ -11,15 +11,14 @@
 # Logs and pid files go to ${CRASHSWEEP_POOL_DIR:-./crashsweep-pool}.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-bin="${CRASHSWEEP_BIN_DIR:-$root/build/release/services}"
+# the build tree's bin/, or an install's (CRASHSWEEP_BIN_DIR=/usr/bin)
+bin="${CRASHSWEEP_BIN_DIR:-$root/build/release/bin}"
 dir="${CRASHSWEEP_POOL_DIR:-$PWD/crashsweep-pool}"
 export CRASHSWEEP_DOMAIN="${CRASHSWEEP_DOMAIN:-0}"
 mkdir -p "$dir"
 
 program() {
-  for candidate in "$bin/$1" "$bin/${1#crashsweep-}/$1"; do
-    [ -x "$candidate" ] && { echo "$candidate"; return; }
-  done
+  [ -x "$bin/$1" ] && { echo "$bin/$1"; return; }
   echo "pool.sh: no $1 under $bin (build first: cmake --build build/release)" >&2
   exit 3
 }

@@ -4,7 +4,7 @@
 #   deploy/report-screenshots.sh [--binary B] [--store S] [--out docs/images]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-binary=build/release/services/cli/crashsweep
+binary=build/release/bin/crashsweep
 store=""
 out=docs/images
 while [ $# -gt 0 ]; do

@@ -10,4 +10,4 @@ cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build/release -j "$(nproc)" --target crashsweep crashsweep-coordinator crashsweep-worker >&2
-exec build/release/services/cli/crashsweep run "$@"
+exec build/release/bin/crashsweep run "$@"

@@ -4,7 +4,7 @@
 # figures of docs/thesis-comparison.md. Nothing is tuned per case.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-binary="${CRASHSWEEP_BINARY:-build/release/services/cli/crashsweep}"
+binary="${CRASHSWEEP_BINARY:-build/release/bin/crashsweep}"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 

@@ -5,10 +5,7 @@ add_library(crashsweep_planar STATIC
   src/planar_system.cpp
   src/ride_simulation.cpp)
 target_include_directories(crashsweep_planar PUBLIC include)
-# the data folder's path only where it is read (see common/sim)
-set_source_files_properties(src/ride_model.cpp PROPERTIES
-  COMPILE_DEFINITIONS CRASHSWEEP_PLANAR_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(crashsweep_planar
   PUBLIC Eigen3::Eigen crashsweep_datafile
-  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense fmt::fmt)
+  PRIVATE crashsweep_layout SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense fmt::fmt)
 crashsweep_apply_warnings(crashsweep_planar)

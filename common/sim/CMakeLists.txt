@@ -23,11 +23,7 @@ add_library(crashsweep_sim STATIC
   src/head_drop.cpp
   src/headform_impact.cpp)
 target_include_directories(crashsweep_sim PUBLIC include)
-# the data folder's path only where it is read: every other unit compiles the same in any clone
-# (ccache and deploy/tidy.py reuse them)
-set_source_files_properties(src/contact_table.cpp PROPERTIES
-  COMPILE_DEFINITIONS CRASHSWEEP_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(crashsweep_sim
   PUBLIC crashsweep_criteria crashsweep_datafile PkgConfig::ODE Eigen3::Eigen
-  PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
+  PRIVATE crashsweep_layout fmt::fmt tomlplusplus::tomlplusplus)
 crashsweep_apply_warnings(crashsweep_sim)

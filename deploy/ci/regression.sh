@@ -18,7 +18,7 @@
 # ensembles).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-binary=build/release/services/cli/crashsweep
+binary=build/release/bin/crashsweep
 out=build/ci-regression
 store=""
 domain=""

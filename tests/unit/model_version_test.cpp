@@ -11,7 +11,6 @@
 
 #include <gtest/gtest.h>
 
-#include <crashsweep/planar/ride_model.hpp>
 #include <crashsweep/service/model_version.hpp>
 #include <crashsweep/sim/contact_table.hpp>
 #include <crashsweep/store/store.hpp>
@@ -87,8 +86,8 @@ TEST(ModelVersion, AChangedModelConstantChangesTheVersion) {
   const std::string shipped = service::model_version();
   ASSERT_EQ(shipped.size(), 16U);
   const testing::TempDir dir;
+  // the model folder holds the ride model's as planar/
   fs::copy(sim::model_data_dir(), dir.path() / "data", fs::copy_options::recursive);
-  fs::copy(planar::ride_data_dir(), dir.path() / "data" / "planar", fs::copy_options::recursive);
   const DataDir data(dir.path() / "data");
   // the same files elsewhere are the same model
   EXPECT_EQ(service::model_version(), shipped);

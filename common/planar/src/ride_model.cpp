@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include <crashsweep/datafile/toml_fields.hpp>
+#include <crashsweep/layout/install_layout.hpp>
 #include <crashsweep/planar/ride_model.hpp>
 
 namespace crashsweep::planar {
@@ -158,10 +159,6 @@ void RideModel::remove_damping() {
   for (auto& tyre : tyres) tyre.damping_ns_per_m = 0.0;
 }
 
-std::filesystem::path ride_data_dir() {
-  if (const char* dir = std::getenv("CRASHSWEEP_DATA_DIR"); dir != nullptr && *dir != '\0')
-    return std::filesystem::path(dir) / "planar";
-  return CRASHSWEEP_PLANAR_DATA_DIR;
-}
+std::filesystem::path ride_data_dir() { return layout::model_data_dir() / "planar"; }
 
 }  // namespace crashsweep::planar

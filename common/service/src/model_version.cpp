@@ -25,8 +25,8 @@ void add_directory(study::Fnv1a& hash, const std::filesystem::path& dir, const s
        it.increment(error)) {
     if (!it->is_regular_file()) continue;
     std::filesystem::path file = std::filesystem::relative(it->path(), dir);
-    // under $CRASHSWEEP_DATA_DIR the ride model's folder sits inside the crash model's: it is
-    // hashed once, as itself
+    // the ride model's folder sits inside the crash model's (share/crashsweep/model/planar): it
+    // is hashed once, as itself
     if (label == "sim" && *file.begin() == "planar") continue;
     files.push_back(std::move(file));
   }

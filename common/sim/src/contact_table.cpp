@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include <crashsweep/datafile/toml_fields.hpp>
+#include <crashsweep/layout/install_layout.hpp>
 #include <crashsweep/sim/contact_table.hpp>
 
 namespace crashsweep::sim {
@@ -75,11 +76,7 @@ void ContactTable::set(const std::string& a, const std::string& b, const Contact
   laws_[ordered(a, b)] = law;
 }
 
-std::filesystem::path model_data_dir() {
-  if (const char* dir = std::getenv("CRASHSWEEP_DATA_DIR"); dir != nullptr && *dir != '\0')
-    return dir;
-  return CRASHSWEEP_SOURCE_DATA_DIR;
-}
+std::filesystem::path model_data_dir() { return layout::model_data_dir(); }
 
 void ContactTable::set_friction(const std::vector<std::string>& classes, const std::string& b,
                                 double friction_coefficient) {

@@ -7,29 +7,34 @@
 
 #include <fmt/format.h>
 
+#include <crashsweep/layout/install_layout.hpp>
+
 namespace crashsweep::cli {
 std::filesystem::path service_program(const std::string& name) {
+  // the services are installed (and built) beside the crashsweep program, never looked up on PATH:
+  // `run` starts the services of its own version
+  std::filesystem::path program = layout::program_dir() / name;
   std::error_code error;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error && std::filesystem::exists(self.parent_path() / name))
-    return self.parent_path() / name;
-  std::filesystem::path built =
-      name == "crashsweep-coordinator" ? CRASHSWEEP_COORDINATOR_BINARY : CRASHSWEEP_WORKER_BINARY;
-  if (std::filesystem::exists(built)) return built;
-  throw std::runtime_error(
-      fmt::format("cannot find {} beside {} or at {}", name, self.string(), built.string()));
+  if (!std::filesystem::is_regular_file(program, error))
+    throw std::runtime_error(
+        fmt::format("cannot find {}: it is not beside crashsweep ({})", name, program.string()));
+  return program;
 }
 
 LocalPool::LocalPool(const std::filesystem::path& store, dds_domainid_t domain, unsigned workers,
-                     const std::filesystem::path& log, const std::vector<std::string>& coordinator)
+                     const std::filesystem::path& log, const std::vector<std::string>& coordinator,
+                     const std::vector<std::string>& shared)
     : log_(log) {
   const std::string domain_text = std::to_string(domain);
   try {
     std::vector<std::string> arguments{"--store", store.string(), "--domain", domain_text};
     arguments.insert(arguments.end(), coordinator.begin(), coordinator.end());
+    arguments.insert(arguments.end(), shared.begin(), shared.end());
     start(service_program("crashsweep-coordinator"), arguments);
     const auto worker = service_program("crashsweep-worker");
-    for (unsigned i = 0; i < workers; ++i) start(worker, {"--slots", "1", "--domain", domain_text});
+    std::vector<std::string> worker_arguments{"--slots", "1", "--domain", domain_text};
+    worker_arguments.insert(worker_arguments.end(), shared.begin(), shared.end());
+    for (unsigned i = 0; i < workers; ++i) start(worker, worker_arguments);
   } catch (...) {
     stop();
     throw;

@@ -18,9 +18,11 @@ namespace crashsweep::cli {
 class LocalPool {
  public:
   /// Starts the coordinator on `store` (with the further options `coordinator`) and `workers`
-  /// workers of one slot each. Throws std::runtime_error if a program cannot be found or started.
+  /// workers of one slot each, every one of them with the options `shared` too (the pool's
+  /// secret). Throws std::runtime_error if a program cannot be found or started.
   LocalPool(const std::filesystem::path& store, dds_domainid_t domain, unsigned workers,
-            const std::filesystem::path& log, const std::vector<std::string>& coordinator = {});
+            const std::filesystem::path& log, const std::vector<std::string>& coordinator = {},
+            const std::vector<std::string>& shared = {});
   ~LocalPool();
   LocalPool(const LocalPool&) = delete;
   LocalPool& operator=(const LocalPool&) = delete;
@@ -43,8 +45,9 @@ class LocalPool {
   std::vector<process::ChildProcess> children_;  // the coordinator first
 };
 
-/// A service program: beside the running crashsweep binary if it is there (an installation),
-/// else where the build put it. Throws std::runtime_error if neither exists.
+/// A service program (`crashsweep-coordinator`, `crashsweep-worker`): the one beside the running
+/// crashsweep program, in an install's bin/ as in the build tree's.
+/// @throws std::runtime_error if it is not there.
 std::filesystem::path service_program(const std::string& name);
 
 }  // namespace crashsweep::cli

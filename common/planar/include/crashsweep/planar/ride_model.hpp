@@ -66,8 +66,9 @@ struct RideModel {
   void remove_damping();
 };
 
-/// The directory of the planar model's data: $CRASHSWEEP_DATA_DIR/planar if set, else the
-/// source tree's common/planar/data.
+/// The directory of the planar model's data: `planar/` inside the model data folder
+/// (layout::model_data_dir).
+/// @throws std::runtime_error if the model data folder does not exist.
 std::filesystem::path ride_data_dir();
 
 }  // namespace crashsweep::planar

@@ -41,8 +41,9 @@ class ContactTable {
   std::map<std::pair<std::string, std::string>, ContactLaw> laws_;
 };
 
-/// The directory of the model data files: $CRASHSWEEP_DATA_DIR if set, else the source tree's
-/// common/sim/data this build was made from.
+/// The directory of the model data files (see layout::model_data_dir): $CRASHSWEEP_DATA_DIR if
+/// set, else share/crashsweep/model beside the running program.
+/// @throws std::runtime_error if that folder does not exist.
 std::filesystem::path model_data_dir();
 
 }  // namespace crashsweep::sim
