@@ -39,6 +39,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(SQLite3 REQUIRED)
+# HMAC-SHA256 of the samples of a pool with a secret (libcrypto)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 
 # the libraries that compute a case: their sources are part of the model version
 set(CRASHSWEEP_MODEL_SOURCE_DIRS common/runner common/sim common/planar common/criteria common/datafile)

@@ -16,6 +16,8 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   # store
   libsqlite3-dev sqlite3
+  # the pool secret: HMAC-SHA256 of every sample (libcrypto)
+  libssl-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the JUnit reports validated against their schema (xmllint)

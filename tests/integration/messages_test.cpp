@@ -1,12 +1,15 @@
 // The six topics' samples through common/service's conversions and a real Cyclone DDS domain on
 // loopback: what goes in comes out — every kind of case parameter, metrics, the job states, the
-// key of a worker that is gone.
+// key of a worker that is gone — and with a pool secret, only what carries its tag.
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -39,15 +42,15 @@ struct Loop {
         waitset(participant) {
     waitset.attach(reader, 1);
   }
-  // the first valid sample, converted by `from`, or nothing within 5 s
+  // the first valid sample, converted by `from` (checked under `key`), or nothing within 5 s
   template <typename From>
-  auto next(From from) -> std::optional<decltype(from(nullptr))> {
-    std::optional<decltype(from(nullptr))> value;
+  auto next(From from, const PoolKey& key = {}) -> std::optional<decltype(from(nullptr, key))> {
+    std::optional<decltype(from(nullptr, key))> value;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     while (!value && std::chrono::steady_clock::now() < deadline) {
       (void)waitset.wait(DDS_MSECS(500));
       reader.take([&](const void* sample) {
-        if (!value) value = from(sample);
+        if (!value) value = from(sample, key);
       });
     }
     return value;
@@ -128,13 +131,13 @@ TEST(Messages, AStatusOrMetricThisBuildDoesNotKnowIsAnErrorNotAFailure) {
   static_assert(sizeof(sample.status) == sizeof(int));
   const int unknown = 42;
   std::memcpy(&sample.status, &unknown, sizeof unknown);
-  EXPECT_THROW((void)result_from(&sample), std::invalid_argument);
+  EXPECT_THROW((void)result_from(&sample, {}), std::invalid_argument);
   sample.status = crashsweep_CASE_OK;
-  EXPECT_NO_THROW((void)result_from(&sample));
+  EXPECT_NO_THROW((void)result_from(&sample, {}));
   sample.metrics._buffer = &metric;
   sample.metrics._length = 1;
   sample.metrics._maximum = 1;
-  EXPECT_THROW((void)result_from(&sample), std::invalid_argument);
+  EXPECT_THROW((void)result_from(&sample, {}), std::invalid_argument);
 }
 
 TEST(Messages, ProgressSubmissionControlAndWorkerRoundTrip) {
@@ -201,6 +204,141 @@ TEST(Messages, AWorkerThatLeavesIsSeenGoneWithItsKey) {
   }
   ASSERT_TRUE(gone);
   EXPECT_EQ(*gone, "host:7");
+}
+
+// what `from` makes of the next sample under `key`: true if it is taken, false if refused as
+// unauthentic (the exception stays inside the conversion, never across the reader's loan)
+template <typename From>
+std::optional<bool> taken(Loop& loop, From from, const PoolKey& key) {
+  return loop.next(
+      [from](const void* sample, const PoolKey& with) {
+        try {
+          (void)from(sample, with);
+          return true;
+        } catch (const UnauthenticSample&) {
+          return false;
+        }
+      },
+      key);
+}
+
+TEST(Messages, WithASecretEachTopicTakesOnlyWhatItsTagCovers) {
+  const PoolKey pool = PoolKey::from_bytes("the pool's secret, 32 bytes long");
+  const PoolKey stranger = PoolKey::from_bytes("someone else's secret, not ours!");
+  const PoolKey open;
+
+  Loop submit(Channel::kJobSubmit);
+  const Submission submission{"id", "smoke", "name = \"smoke\"\n", "jobs/smoke.toml", "me"};
+  write(submit.writer, submission, pool);
+  EXPECT_EQ(taken(submit, submission_from, pool), std::optional<bool>(true));
+  write(submit.writer, submission, stranger);
+  EXPECT_EQ(taken(submit, submission_from, pool), std::optional<bool>(false));
+  write(submit.writer, submission, open);  // no tag at all
+  EXPECT_EQ(taken(submit, submission_from, pool), std::optional<bool>(false));
+  // an open pool takes anything, tagged or not
+  write(submit.writer, submission, stranger);
+  EXPECT_EQ(taken(submit, submission_from, open), std::optional<bool>(true));
+
+  Loop control(Channel::kJobControl);
+  write(control.writer, Control{"smoke"}, stranger);
+  EXPECT_EQ(taken(control, control_from, pool), std::optional<bool>(false));
+  write(control.writer, Control{"smoke"}, pool);
+  EXPECT_EQ(taken(control, control_from, pool), std::optional<bool>(true));
+
+  Loop worker(Channel::kWorkerStatus);
+  write(worker.writer, WorkerInfo{"host:7", "host", 7, 2, 2, 0, "abc"}, stranger);
+  EXPECT_EQ(taken(worker, worker_from, pool), std::optional<bool>(false));
+  write(worker.writer, WorkerInfo{"host:7", "host", 7, 2, 1, 0, "abc"}, pool);
+  EXPECT_EQ(taken(worker, worker_from, pool), std::optional<bool>(true));
+
+  Loop status(Channel::kJobStatus);
+  Progress progress;
+  progress.job = "smoke";
+  progress.state = JobState::kRunning;
+  write(status.writer, progress, stranger);
+  EXPECT_EQ(taken(status, progress_from, pool), std::optional<bool>(false));
+  progress.done = 1;
+  write(status.writer, progress, pool);
+  EXPECT_EQ(taken(status, progress_from, pool), std::optional<bool>(true));
+
+  Loop assignments(Channel::kCaseAssignment);
+  Assignment assignment;
+  assignment.job = "smoke";
+  assignment.worker = "host:7";
+  assignment.parameters = {{"ptw_kph", 30.0}, {"helmet", true}, {"vehicle", std::string("van")}};
+  write(assignments.writer, assignment, stranger);
+  EXPECT_EQ(taken(assignments, assignment_from, pool), std::optional<bool>(false));
+  write(assignments.writer, assignment, pool);
+  EXPECT_EQ(taken(assignments, assignment_from, pool), std::optional<bool>(true));
+}
+
+TEST(Messages, ATagCoversEveryFieldOfAResult) {
+  const PoolKey pool = PoolKey::from_bytes("the pool's secret, 32 bytes long");
+  Loop loop(Channel::kCaseResult);
+  Result sent;
+  sent.job = "smoke";
+  sent.case_index = 3;
+  sent.worker = "host:7";
+  sent.attempt = 1;
+  sent.outcome.status = study::CaseStatus::kOk;
+  sent.outcome.metrics.hic15_main = 1329.5;
+  sent.outcome.result_json = "{}";
+  write(loop.writer, sent, pool);
+  // the tag as it travelled
+  const auto tag = loop.next([](const void* sample, const PoolKey&) {
+    return std::string(static_cast<const crashsweep_CaseResult*>(sample)->mac);
+  });
+  ASSERT_TRUE(tag);
+  EXPECT_EQ(tag->size(), 64U);
+
+  // the same sample, by hand, takes that tag; each field changed alone does not
+  crashsweep_Metric metric{const_cast<char*>("hic15_main"), 1329.5};
+  crashsweep_CaseResult sample{};
+  sample.job_id = const_cast<char*>("smoke");
+  sample.case_index = 3;
+  sample.worker_id = const_cast<char*>("host:7");
+  sample.attempt = 1;
+  sample.status = crashsweep_CASE_OK;
+  sample.message = const_cast<char*>("");
+  sample.result_json = const_cast<char*>("{}");
+  sample.metrics._buffer = &metric;
+  sample.metrics._length = 1;
+  sample.metrics._maximum = 1;
+  sample.mac = const_cast<char*>(tag->c_str());
+  EXPECT_NO_THROW((void)result_from(&sample, pool));
+  metric.value = 1329.6;  // a forged criterion
+  EXPECT_THROW((void)result_from(&sample, pool), UnauthenticSample);
+  metric.value = 1329.5;
+  sample.case_index = 4;  // another case's result
+  EXPECT_THROW((void)result_from(&sample, pool), UnauthenticSample);
+  sample.case_index = 3;
+  sample.attempt = 2;
+  EXPECT_THROW((void)result_from(&sample, pool), UnauthenticSample);
+  sample.attempt = 1;
+  sample.result_json = const_cast<char*>("{ }");
+  EXPECT_THROW((void)result_from(&sample, pool), UnauthenticSample);
+  sample.result_json = const_cast<char*>("{}");
+  EXPECT_NO_THROW((void)result_from(&sample, pool));
+}
+
+TEST(Messages, ASecretFileMustBeLongEnoughAndPrivate) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("crashsweep-secret-" + std::to_string(getpid()));
+  std::ofstream(file) << "0123456789abcdef0123456789abcdef\n";
+  std::filesystem::permissions(
+      file, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  const PoolKey key = PoolKey::from_file(file);
+  // the trailing newline is not part of the secret
+  EXPECT_EQ(key.tag("x"), PoolKey::from_bytes("0123456789abcdef0123456789abcdef").tag("x"));
+  std::filesystem::permissions(file, std::filesystem::perms::group_read,
+                               std::filesystem::perm_options::add);
+  EXPECT_THROW((void)PoolKey::from_file(file), std::invalid_argument);
+  std::filesystem::permissions(file, std::filesystem::perms::group_read,
+                               std::filesystem::perm_options::remove);
+  std::ofstream(file) << "short\n";
+  EXPECT_THROW((void)PoolKey::from_file(file), std::invalid_argument);
+  std::filesystem::remove(file);
+  EXPECT_THROW((void)PoolKey::from_file(file), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
+#include <bit>
 #include <crashsweep.h>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -81,6 +83,122 @@ study::CaseStatus case_status_from_wire(const crashsweep_CaseStatus& field) {
   throw std::invalid_argument(fmt::format("unknown case status {} on the wire", status));
 }
 
+// the bytes a tag covers: the topic's name, then every field in order, each string with its
+// length (so no two contents share bytes), every number as its 8 little-endian bytes
+class Content {
+ public:
+  explicit Content(std::string_view topic) { add(topic); }
+  Content& add(std::string_view text) {
+    add(static_cast<std::uint64_t>(text.size()));
+    bytes_.append(text);
+    return *this;
+  }
+  Content& add(std::uint64_t number) {
+    for (int byte = 0; byte < 8; ++byte)
+      bytes_.push_back(static_cast<char>((number >> (8 * byte)) & 0xffU));
+    return *this;
+  }
+  Content& add(double number) { return add(std::bit_cast<std::uint64_t>(number)); }
+  [[nodiscard]] const std::string& bytes() const { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+std::string content(const Submission& value) {
+  return Content("JobSubmit")
+      .add(value.id)
+      .add(value.name)
+      .add(value.spec_toml)
+      .add(value.source_path)
+      .add(value.submitter)
+      .bytes();
+}
+
+std::string content(const Progress& value) {
+  return Content("JobStatus")
+      .add(value.job)
+      .add(value.name)
+      .add(value.submission)
+      .add(static_cast<std::uint64_t>(value.state))
+      .add(std::uint64_t{value.total})
+      .add(std::uint64_t{value.done})
+      .add(std::uint64_t{value.failed})
+      .add(std::uint64_t{value.running})
+      .add(std::uint64_t{value.reused})
+      .add(value.cases_per_second)
+      .add(value.eta_s)
+      .add(value.message)
+      .bytes();
+}
+
+std::string content(const WorkerInfo& value) {
+  return Content("WorkerStatus")
+      .add(value.id)
+      .add(value.host)
+      .add(static_cast<std::uint64_t>(static_cast<std::uint32_t>(value.pid)))
+      .add(std::uint64_t{value.slots})
+      .add(std::uint64_t{value.free_slots})
+      .add(value.completed)
+      .add(value.model_version)
+      .bytes();
+}
+
+std::string content(const Assignment& value) {
+  Content bytes("CaseAssignment");
+  bytes.add(value.job)
+      .add(std::uint64_t{value.case_index})
+      .add(value.worker)
+      .add(std::uint64_t{value.attempt})
+      .add(value.scenario)
+      .add(value.case_key)
+      .add(value.lease_s)
+      .add(static_cast<std::uint64_t>(value.parameters.size()));
+  // the parameters in name order (a map), each with its kind
+  for (const auto& [name, parameter] : value.parameters) {
+    bytes.add(name).add(static_cast<std::uint64_t>(parameter.index()));
+    if (const auto* number = std::get_if<double>(&parameter))
+      bytes.add(*number);
+    else if (const auto* flag = std::get_if<bool>(&parameter))
+      bytes.add(std::uint64_t{*flag ? 1U : 0U});
+    else
+      bytes.add(std::get<std::string>(parameter));
+  }
+  return bytes.bytes();
+}
+
+std::string content(const Result& value) {
+  Content bytes("CaseResult");
+  bytes.add(value.job)
+      .add(std::uint64_t{value.case_index})
+      .add(value.worker)
+      .add(std::uint64_t{value.attempt})
+      .add(static_cast<std::uint64_t>(value.outcome.status))
+      .add(value.outcome.message)
+      .add(value.outcome.cpu_s)
+      .add(value.wall_s)
+      .add(value.outcome.simulated_s);
+  // the metrics that happened, in the column order both sides share
+  for (const auto& column : study::kMetricColumns) {
+    if (const auto& metric = value.outcome.metrics.*column.field)
+      bytes.add(column.name).add(*metric);
+  }
+  return bytes.add(value.outcome.result_json).bytes();
+}
+
+std::string content(const Control& value) {
+  return Content("JobControl").add(value.job).add(std::uint64_t{crashsweep_CONTROL_CANCEL}).bytes();
+}
+
+// a value read from the wire, once its tag is checked
+template <typename Value>
+Value checked(Value value, const char* tag, const PoolKey& key, const char* topic) {
+  if (!key.accepts(content(value), tag != nullptr ? std::string_view(tag) : std::string_view()))
+    throw UnauthenticSample(
+        fmt::format("a {} sample without a valid HMAC under the pool secret", topic));
+  return value;
+}
+
 }  // namespace
 
 const char* to_string(JobState state) {
@@ -105,17 +223,20 @@ bool is_terminal(JobState state) {
   return state != JobState::kQueued && state != JobState::kRunning;
 }
 
-void write(const transport::Writer& writer, const Submission& submission) {
+void write(const transport::Writer& writer, const Submission& submission, const PoolKey& key) {
+  const std::string mac = key.tag(content(submission));
   crashsweep_JobSubmit sample{};
   sample.job_id = text(submission.id);
   sample.name = text(submission.name);
   sample.spec_toml = text(submission.spec_toml);
   sample.source_path = text(submission.source_path);
   sample.submitter = text(submission.submitter);
+  sample.mac = text(mac);
   writer.write(&sample);
 }
 
-void write(const transport::Writer& writer, const Progress& progress) {
+void write(const transport::Writer& writer, const Progress& progress, const PoolKey& key) {
+  const std::string mac = key.tag(content(progress));
   crashsweep_JobStatus sample{};
   sample.job_id = text(progress.job);
   sample.name = text(progress.name);
@@ -129,10 +250,12 @@ void write(const transport::Writer& writer, const Progress& progress) {
   sample.cases_per_second = progress.cases_per_second;
   sample.eta_s = progress.eta_s;
   sample.message = text(progress.message);
+  sample.mac = text(mac);
   writer.write(&sample);
 }
 
-void write(const transport::Writer& writer, const WorkerInfo& worker) {
+void write(const transport::Writer& writer, const WorkerInfo& worker, const PoolKey& key) {
+  const std::string mac = key.tag(content(worker));
   crashsweep_WorkerStatus sample{};
   sample.worker_id = text(worker.id);
   sample.host = text(worker.host);
@@ -141,10 +264,12 @@ void write(const transport::Writer& writer, const WorkerInfo& worker) {
   sample.free_slots = worker.free_slots;
   sample.cases_completed = worker.completed;
   sample.model_version = text(worker.model_version);
+  sample.mac = text(mac);
   writer.write(&sample);
 }
 
-void write(const transport::Writer& writer, const Assignment& assignment) {
+void write(const transport::Writer& writer, const Assignment& assignment, const PoolKey& key) {
+  const std::string mac = key.tag(content(assignment));
   // the parameters' names and texts stay in `assignment` while the sample points at them
   std::vector<crashsweep_CaseParameter> parameters;
   parameters.reserve(assignment.parameters.size());
@@ -177,10 +302,12 @@ void write(const transport::Writer& writer, const Assignment& assignment) {
   sample.parameters._length = static_cast<uint32_t>(parameters.size());
   sample.parameters._buffer = parameters.data();
   sample.parameters._release = false;
+  sample.mac = text(mac);
   writer.write(&sample);
 }
 
-void write(const transport::Writer& writer, const Result& result) {
+void write(const transport::Writer& writer, const Result& result, const PoolKey& key) {
+  const std::string mac = key.tag(content(result));
   // the metrics a case produced, by name (one that did not happen is not sent)
   std::vector<crashsweep_Metric> metrics;
   for (const auto& column : study::kMetricColumns) {
@@ -202,22 +329,27 @@ void write(const transport::Writer& writer, const Result& result) {
   sample.metrics._buffer = metrics.data();
   sample.metrics._release = false;
   sample.result_json = text(result.outcome.result_json);
+  sample.mac = text(mac);
   writer.write(&sample);
 }
 
-void write(const transport::Writer& writer, const Control& control) {
+void write(const transport::Writer& writer, const Control& control, const PoolKey& key) {
+  const std::string mac = key.tag(content(control));
   crashsweep_JobControl sample{};
   sample.job_id = text(control.job);
   sample.action = crashsweep_CONTROL_CANCEL;
+  sample.mac = text(mac);
   writer.write(&sample);
 }
 
-Submission submission_from(const void* sample) {
+Submission submission_from(const void* sample, const PoolKey& key) {
   const auto& s = *static_cast<const crashsweep_JobSubmit*>(sample);
-  return {text(s.job_id), text(s.name), text(s.spec_toml), text(s.source_path), text(s.submitter)};
+  return checked(Submission{text(s.job_id), text(s.name), text(s.spec_toml), text(s.source_path),
+                            text(s.submitter)},
+                 s.mac, key, "JobSubmit");
 }
 
-Progress progress_from(const void* sample) {
+Progress progress_from(const void* sample, const PoolKey& key) {
   const auto& s = *static_cast<const crashsweep_JobStatus*>(sample);
   Progress progress;
   progress.job = text(s.job_id);
@@ -232,20 +364,21 @@ Progress progress_from(const void* sample) {
   progress.cases_per_second = s.cases_per_second;
   progress.eta_s = s.eta_s;
   progress.message = text(s.message);
-  return progress;
+  return checked(std::move(progress), s.mac, key, "JobStatus");
 }
 
-WorkerInfo worker_from(const void* sample) {
+WorkerInfo worker_from(const void* sample, const PoolKey& key) {
   const auto& s = *static_cast<const crashsweep_WorkerStatus*>(sample);
-  return {text(s.worker_id), text(s.host),         s.pid, s.slots, s.free_slots,
-          s.cases_completed, text(s.model_version)};
+  return checked(WorkerInfo{text(s.worker_id), text(s.host), s.pid, s.slots, s.free_slots,
+                            s.cases_completed, text(s.model_version)},
+                 s.mac, key, "WorkerStatus");
 }
 
 std::string worker_key_from(const void* sample) {
   return text(static_cast<const crashsweep_WorkerStatus*>(sample)->worker_id);
 }
 
-Assignment assignment_from(const void* sample) {
+Assignment assignment_from(const void* sample, const PoolKey& key) {
   const auto& s = *static_cast<const crashsweep_CaseAssignment*>(sample);
   Assignment assignment;
   assignment.job = text(s.job_id);
@@ -271,14 +404,14 @@ Assignment assignment_from(const void* sample) {
     }
     assignment.parameters.emplace(text(parameter.name), std::move(value));
   }
-  return assignment;
+  return checked(std::move(assignment), s.mac, key, "CaseAssignment");
 }
 
 std::string assignment_partition(const std::string& worker_id) {
   return "crashsweep.worker." + worker_id;
 }
 
-Result result_from(const void* sample) {
+Result result_from(const void* sample, const PoolKey& key) {
   const auto& s = *static_cast<const crashsweep_CaseResult*>(sample);
   Result result;
   result.job = text(s.job_id);
@@ -298,11 +431,12 @@ Result result_from(const void* sample) {
     result.outcome.metrics.*column->field = s.metrics._buffer[i].value;
   }
   result.outcome.result_json = text(s.result_json);
-  return result;
+  return checked(std::move(result), s.mac, key, "CaseResult");
 }
 
-Control control_from(const void* sample) {
-  return {text(static_cast<const crashsweep_JobControl*>(sample)->job_id)};
+Control control_from(const void* sample, const PoolKey& key) {
+  const auto& s = *static_cast<const crashsweep_JobControl*>(sample);
+  return checked(Control{text(s.job_id)}, s.mac, key, "JobControl");
 }
 
 }  // namespace crashsweep::service

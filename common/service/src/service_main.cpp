@@ -1,4 +1,5 @@
 #include <csignal>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <optional>
@@ -30,11 +31,22 @@ sigset_t stop_signals() {
 
 }  // namespace
 
+PoolKey pool_key_or_environment(const std::string& secret_file) {
+  if (!secret_file.empty()) return PoolKey::from_file(secret_file);
+  if (const char* file = std::getenv("CRASHSWEEP_SECRET_FILE"); file != nullptr && *file != '\0')
+    return PoolKey::from_file(file);
+  return {};
+}
+
 int run_service(const char* program, CLI::App& app, int argc, char** argv,
-                const std::function<void(dds_domainid_t, StopRequest&)>& serve) {
+                const std::function<void(const ServiceSetup&, StopRequest&)>& serve) {
   std::optional<long> domain;
   std::string log_level = "info";
+  std::string secret_file;
   app.add_option("--domain", domain, "DDS domain id (default $CRASHSWEEP_DOMAIN or 0)");
+  app.add_option("--secret-file", secret_file,
+                 "the pool's shared secret: samples are tagged with HMAC-SHA256 under it and "
+                 "untagged ones dropped (default $CRASHSWEEP_SECRET_FILE; none: an open pool)");
   app.add_option("--log-level", log_level, "least severe message logged (debug: every case)")
       ->check(CLI::IsMember(std::vector<std::string>(kLogLevels.begin(), kLogLevels.end())))
       ->capture_default_str();
@@ -47,9 +59,10 @@ int run_service(const char* program, CLI::App& app, int argc, char** argv,
   spdlog::set_default_logger(spdlog::stderr_color_mt(program));
   spdlog::set_level(spdlog::level::from_str(log_level));
   default_to_loopback();
-  dds_domainid_t id = 0;
+  ServiceSetup setup;
   try {
-    id = domain_or_environment(domain);
+    setup.domain = domain_or_environment(domain);
+    setup.key = pool_key_or_environment(secret_file);
   } catch (const std::invalid_argument& error) {
     std::cerr << "crashsweep-" << program << ": " << error.what() << '\n';
     return 2;
@@ -72,7 +85,9 @@ int run_service(const char* program, CLI::App& app, int argc, char** argv,
   });
   int code = 0;
   try {
-    serve(id, stop);
+    if (setup.key.present())
+      spdlog::info("pool secret set: samples without its HMAC-SHA256 are dropped");
+    serve(setup, stop);
   } catch (const std::invalid_argument& error) {
     // bad input found while setting up (an unusable store file): nothing was written
     std::cerr << "crashsweep-" << program << ": " << error.what() << '\n';

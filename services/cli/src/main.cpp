@@ -46,6 +46,10 @@ void add_service_options(CLI::App* command, crashsweep::cli::ServiceOptions& opt
                    "how long to wait for a coordinator to answer, s")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();
+  command->add_option("--secret-file", options.secret_file,
+                      "the pool's shared secret (mode 600): what is sent is tagged with "
+                      "HMAC-SHA256 under it, and answers without its tag are dropped (default "
+                      "$CRASHSWEEP_SECRET_FILE; none: the DDS domain is trusted)");
 }
 
 std::vector<std::string> band_names() {

@@ -23,8 +23,9 @@ std::string submitter() { return fmt::format("{}:{}", service::host_name(), getp
 
 }  // namespace
 
-ServiceClient::ServiceClient(dds_domainid_t domain)
-    : participant_(domain),
+ServiceClient::ServiceClient(dds_domainid_t domain, service::PoolKey key)
+    : key_(std::move(key)),
+      participant_(domain),
       submit_topic_(participant_, Channel::kJobSubmit),
       status_topic_(participant_, Channel::kJobStatus),
       control_topic_(participant_, Channel::kJobControl),
@@ -63,13 +64,13 @@ std::string ServiceClient::submit(const study::Job& job, const std::filesystem::
   submission.name = job.name;
   submission.spec_toml = job.spec_text;
   submission.source_path = source.string();
-  service::write(submit_writer_, submission);
+  service::write(submit_writer_, submission, key_);
   return submission.id;
 }
 
 void ServiceClient::cancel(const std::string& job, std::chrono::milliseconds timeout) {
   wait_matched(control_writer_, timeout, "cancel request");
-  service::write(control_writer_, service::Control{job});
+  service::write(control_writer_, service::Control{job}, key_);
 }
 
 bool ServiceClient::follow(const std::function<bool(const service::Progress&)>& each,
@@ -79,7 +80,12 @@ bool ServiceClient::follow(const std::function<bool(const service::Progress&)>& 
   while (!interrupted.load() && !(give_up && give_up())) {
     bool finished = false;
     status_reader_.take([&](const void* sample) {
-      if (!finished) finished = each(service::progress_from(sample));
+      if (finished) return;
+      try {
+        finished = each(service::progress_from(sample, key_));
+      } catch (const service::UnauthenticSample&) {
+        // not from the pool's coordinator: a progress nobody may act on, dropped
+      }
     });
     if (finished) return true;
     const auto left = deadline - Clock::now();

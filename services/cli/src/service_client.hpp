@@ -22,8 +22,10 @@ class ServiceUnavailable : public std::runtime_error {
 /// JobStatus.
 class ServiceClient {
  public:
-  /// Throws transport::TransportError if DDS cannot be set up.
-  explicit ServiceClient(dds_domainid_t domain);
+  /// A client of the pool on `domain`; with a secret in `key` what it writes is tagged and every
+  /// status without its tag is dropped (service::PoolKey). Throws transport::TransportError if
+  /// DDS cannot be set up.
+  explicit ServiceClient(dds_domainid_t domain, service::PoolKey key = {});
 
   /// Submits a job file (as written; `job` is its parsed form) and returns the submission id.
   /// Waits up to `timeout` for a coordinator to be listening; throws ServiceUnavailable if none.
@@ -44,6 +46,7 @@ class ServiceClient {
   void wait_matched(const transport::Writer& writer, std::chrono::milliseconds timeout,
                     const char* what);
 
+  service::PoolKey key_;
   transport::Participant participant_;
   transport::Topic submit_topic_;
   transport::Topic status_topic_;

@@ -11,6 +11,7 @@
 #include <crashsweep/process/cpu_limit.hpp>
 #include <crashsweep/service/domain.hpp>
 #include <crashsweep/service/known_names.hpp>
+#include <crashsweep/service/service_main.hpp>
 #include <crashsweep/store/store.hpp>
 #include <crashsweep/study/job_file.hpp>
 
@@ -105,7 +106,9 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
             std::ostream& err) {
   study::Job job;
   dds_domainid_t domain = 0;
+  service::PoolKey key;
   try {
+    key = service::pool_key_or_environment(options.service.secret_file.string());
     job = options.job_file.empty()
               ? study::parse_job(kDefaultJobToml, kDefaultJobName, service::known_names())
               : study::load_job(options.job_file, service::known_names());
@@ -138,14 +141,19 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
   try {
     std::vector<std::string> coordinator{"--max-attempts", std::to_string(options.max_attempts)};
     if (options.durable) coordinator.emplace_back("--durable");
-    LocalPool pool(options.store, domain, workers, log, coordinator);
+    // the file itself, checked above, is what every service reads ($CRASHSWEEP_SECRET_FILE is
+    // theirs as it is ours)
+    std::vector<std::string> shared;
+    if (!options.service.secret_file.empty())
+      shared = {"--secret-file", options.service.secret_file.string()};
+    LocalPool pool(options.store, domain, workers, log, coordinator, shared);
     // the children are watched while the job runs: a dead coordinator, or no worker left,
     // ends the wait at once
     const auto give_up = [&] {
       died = pool.failure();
       return died.has_value();
     };
-    ServiceClient client(domain);
+    ServiceClient client(domain, key);
     err << fmt::format("crashsweep run: job {} ({} cases) on {} worker(s), store {}, logs {}\n",
                        job.name, job.cases.size(), workers, options.store.string(), log.string());
     const std::string submission =
@@ -221,9 +229,11 @@ int submit_job(const std::filesystem::path& job_file, bool wait, const ServiceOp
   }
   study::Job job;
   dds_domainid_t domain = 0;
+  service::PoolKey key;
   try {
     job = study::load_job(job_file, service::known_names());
     domain = service::domain_or_environment(options.domain);
+    key = service::pool_key_or_environment(options.secret_file.string());
   } catch (const datafile::DataFileError& error) {
     err << "crashsweep submit: " << error.what() << '\n';
     return kExitInvalidInput;
@@ -232,7 +242,7 @@ int submit_job(const std::filesystem::path& job_file, bool wait, const ServiceOp
     return kExitInvalidInput;
   }
   try {
-    ServiceClient client(domain);
+    ServiceClient client(domain, key);
     const std::string submission = client.submit(job, job_file, milliseconds(options.timeout_s));
     const auto answer =
         follow_submission(client, job.name, submission, options, interrupted, wait, err);
@@ -263,7 +273,8 @@ int submit_job(const std::filesystem::path& job_file, bool wait, const ServiceOp
 int job_status(const std::string& job, bool watch, const ServiceOptions& options,
                const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err) {
   try {
-    ServiceClient client(service::domain_or_environment(options.domain));
+    ServiceClient client(service::domain_or_environment(options.domain),
+                         service::pool_key_or_environment(options.secret_file.string()));
     std::map<std::string, Progress> latest;
     // late-joiner history arrives at once; a short wait collects every job's latest
     client.follow(
@@ -312,7 +323,8 @@ int job_status(const std::string& job, bool watch, const ServiceOptions& options
 int cancel_job(const std::string& job, const ServiceOptions& options,
                const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err) {
   try {
-    ServiceClient client(service::domain_or_environment(options.domain));
+    ServiceClient client(service::domain_or_environment(options.domain),
+                         service::pool_key_or_environment(options.secret_file.string()));
     client.cancel(job, milliseconds(options.timeout_s));
     const bool cancelled = client.follow(
         [&](const Progress& p) { return p.name == job && p.state == JobState::kCancelled; },

@@ -13,6 +13,8 @@ struct ServiceOptions {
   std::optional<long> domain;  ///< default: $CRASHSWEEP_DOMAIN, else 0 (run: one of its own)
   double timeout_s = 30.0;     ///< how long to wait for a coordinator to answer
   bool progress = false;       ///< draw a progress bar on stderr (a terminal)
+  /// the pool's secret (service::PoolKey); empty: $CRASHSWEEP_SECRET_FILE, else none
+  std::filesystem::path secret_file;
 };
 
 struct RunOptions {

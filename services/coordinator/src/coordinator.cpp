@@ -105,8 +105,15 @@ void Coordinator::resume_unfinished() {
 
 void Coordinator::take_submissions() {
   std::vector<service::Submission> submissions;
-  submit_reader_.take(
-      [&](const void* sample) { submissions.push_back(service::submission_from(sample)); });
+  submit_reader_.take([&](const void* sample) {
+    try {
+      submissions.push_back(service::submission_from(sample, options_.key));
+    } catch (const service::UnauthenticSample& error) {
+      // not from the pool: never parsed, never answered (an answer would tell the sender a job
+      // of that name exists)
+      spdlog::warn("dropped: {}", error.what());
+    }
+  });
   for (const auto& submission : submissions) {
     const std::string origin =
         submission.source_path.empty() ? submission.name : submission.source_path;
@@ -118,7 +125,7 @@ void Coordinator::take_submissions() {
       progress.submission = submission.id;
       progress.state = service::JobState::kRejected;
       progress.message = why;
-      service::write(status_writer_, progress);
+      service::write(status_writer_, progress, options_.key);
     };
     try {
       const study::Job parsed = study::parse_job(submission.spec_toml, origin, known_names_);
@@ -155,7 +162,14 @@ void Coordinator::take_worker_status() {
       if (info.instance_state != DDS_IST_ALIVE) lost.push_back(service::worker_key_from(sample));
       return;
     }
-    const service::WorkerInfo status = service::worker_from(sample);
+    service::WorkerInfo status;
+    try {
+      status = service::worker_from(sample, options_.key);
+    } catch (const service::UnauthenticSample& error) {
+      // a worker without the secret gets no cases: it is never seen
+      spdlog::warn("dropped: {} (worker id {})", error.what(), service::worker_key_from(sample));
+      return;
+    }
     if (scheduler_.worker_seen(status)) {
       // a writer in the worker's own partition: its cases reach it and no other worker
       assignment_writers_.erase(status.id);
@@ -183,7 +197,10 @@ void Coordinator::check_reachable() {
 void Coordinator::take_results() {
   result_reader_.take([&](const void* sample) {
     try {
-      scheduler_.result(service::result_from(sample));
+      scheduler_.result(service::result_from(sample, options_.key));
+    } catch (const service::UnauthenticSample& error) {
+      // a forged result: never stored; the case's own worker still reports it
+      spdlog::warn("dropped: {}", error.what());
     } catch (const std::invalid_argument& error) {
       // another build's sample: never stored as some status of ours; the lease re-runs the case
       spdlog::error("a result that cannot be read was dropped: {}", error.what());
@@ -193,8 +210,13 @@ void Coordinator::take_results() {
 
 void Coordinator::take_controls() {
   std::vector<service::Control> controls;
-  control_reader_.take(
-      [&](const void* sample) { controls.push_back(service::control_from(sample)); });
+  control_reader_.take([&](const void* sample) {
+    try {
+      controls.push_back(service::control_from(sample, options_.key));
+    } catch (const service::UnauthenticSample& error) {
+      spdlog::warn("dropped: {}", error.what());
+    }
+  });
   for (const auto& control : controls) {
     const auto summary = store_.job(control.job);
     if (!summary) {
@@ -224,7 +246,7 @@ bool Coordinator::apply(Decisions decisions) {
                       assignment.worker, assignment.case_index, assignment.job);
         continue;
       }
-      service::write(writer->second, assignment);
+      service::write(writer->second, assignment, options_.key);
     }
   }
   for (auto& progress : decisions.progress) {
@@ -233,14 +255,14 @@ bool Coordinator::apply(Decisions decisions) {
       service::Progress running = progress;
       running.state = service::JobState::kRunning;
       running.message = store_fault_.value_or("");
-      service::write(status_writer_, running);
+      service::write(status_writer_, running, options_.key);
       held_endings_.push_back(std::move(progress));
       continue;
     }
-    service::write(status_writer_, progress);
+    service::write(status_writer_, progress, options_.key);
   }
   if (stored) {
-    for (const auto& ending : held_endings_) service::write(status_writer_, ending);
+    for (const auto& ending : held_endings_) service::write(status_writer_, ending, options_.key);
     held_endings_.clear();
   }
   return was_faulty && stored;

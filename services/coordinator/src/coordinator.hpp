@@ -20,6 +20,7 @@ struct CoordinatorOptions {
   double lease_s = 60.0;           ///< a case not reported within this is assigned again
   std::uint32_t max_attempts = 3;  ///< SchedulerOptions::max_attempts
   bool durable = false;            ///< store::StoreOptions::durable
+  service::PoolKey key;            ///< the pool's secret: tags what it writes, checks what it reads
 };
 
 /// The coordinator (docs/architecture.md): a DDS and SQLite adapter around the Scheduler. It

@@ -22,8 +22,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   return crashsweep::service::run_service(
       "coordinator", app, argc, argv,
-      [&](dds_domainid_t id, crashsweep::service::StopRequest& stop) {
-        options.domain = id;
+      [&](const crashsweep::service::ServiceSetup& setup, crashsweep::service::StopRequest& stop) {
+        options.domain = setup.domain;
+        options.key = setup.key;
         try {
           crashsweep::coordinator::Coordinator coordinator(options);
           coordinator.run(stop);

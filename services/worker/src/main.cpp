@@ -19,8 +19,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1U, 256U));
   app.add_option("--id", options.id, "worker id (default HOST:PID)");
   return crashsweep::service::run_service(
-      "worker", app, argc, argv, [&](dds_domainid_t id, crashsweep::service::StopRequest& stop) {
-        options.domain = id;
+      "worker", app, argc, argv,
+      [&](const crashsweep::service::ServiceSetup& setup, crashsweep::service::StopRequest& stop) {
+        options.domain = setup.domain;
+        options.key = setup.key;
         crashsweep::worker::Worker worker(options);
         worker.run(stop);
       });

@@ -29,7 +29,8 @@ std::string worker_id(const WorkerOptions& options) {
 }  // namespace
 
 Worker::Worker(const WorkerOptions& options)
-    : participant_(options.domain),
+    : key_(options.key),
+      participant_(options.domain),
       status_topic_(participant_, Channel::kWorkerStatus),
       assignment_topic_(participant_, Channel::kCaseAssignment),
       result_topic_(participant_, Channel::kCaseResult),
@@ -67,7 +68,7 @@ void Worker::announce() {
   // with mutex_ held: the free slots are those neither running nor spoken for by the queue
   const auto busy = static_cast<std::uint32_t>(running_ + queue_.size());
   info_.free_slots = busy >= info_.slots ? 0 : info_.slots - busy;
-  service::write(status_writer_, info_);
+  service::write(status_writer_, info_, key_);
 }
 
 void Worker::run(service::StopRequest& stop) {
@@ -97,8 +98,16 @@ void Worker::run(service::StopRequest& stop) {
 void Worker::take_assignments() {
   std::vector<service::Assignment> mine;
   assignment_reader_.take([&](const void* sample) {
-    service::Assignment assignment = service::assignment_from(sample);
     ++received_;
+    service::Assignment assignment;
+    try {
+      assignment = service::assignment_from(sample, key_);
+    } catch (const service::UnauthenticSample& error) {
+      // not from the pool's coordinator: never run
+      spdlog::warn("worker {}: dropped: {}", info_.id, error.what());
+      ++not_mine_;
+      return;
+    }
     // the partition brings only this worker's; the name is checked all the same
     if (assignment.worker == info_.id)
       mine.push_back(std::move(assignment));
@@ -152,7 +161,7 @@ void Worker::serve_slot() {
     --running_;
     ++info_.completed;
     try {
-      service::write(result_writer_, result);
+      service::write(result_writer_, result, key_);
       announce();
     } catch (const transport::TransportError& error) {
       // the coordinator's lease re-assigns what could not be reported

@@ -17,8 +17,9 @@ namespace crashsweep::worker {
 
 struct WorkerOptions {
   dds_domainid_t domain = 0;
-  unsigned slots = 1;  ///< cases run at once, one thread each
-  std::string id;      ///< empty: HOST:PID
+  unsigned slots = 1;    ///< cases run at once, one thread each
+  std::string id;        ///< empty: HOST:PID
+  service::PoolKey key;  ///< the pool's secret: tags what it writes, checks what it reads
 };
 
 /// A worker of the pool (docs/architecture.md, "Topics"): announces itself and its free slots on
@@ -44,6 +45,7 @@ class Worker {
   void take_assignments();
   void announce();
 
+  service::PoolKey key_;  // the pool's secret, or none
   service::WorkerInfo info_;
   transport::Participant participant_;
   transport::Topic status_topic_;
@@ -55,7 +57,7 @@ class Worker {
   transport::GuardCondition stop_guard_;
   transport::WaitSet waitset_;
   std::uint64_t received_ = 0;  // assignment samples taken (the waitset thread only)
-  std::uint64_t not_mine_ = 0;  // of which named for another worker
+  std::uint64_t not_mine_ = 0;  // of which named for another worker or not from the pool
 
   std::mutex mutex_;  // guards the queue, the counts and the announcements
   std::condition_variable work_ready_;

@@ -1,9 +1,11 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <crashsweep/service/pool_key.hpp>
 #include <crashsweep/study/case_outcome.hpp>
 #include <crashsweep/study/parameters.hpp>
 namespace crashsweep::transport {
@@ -90,21 +92,33 @@ struct Control {
   std::string job;
 };
 
-void write(const transport::Writer& writer, const Submission& submission);
-void write(const transport::Writer& writer, const Progress& progress);
-void write(const transport::Writer& writer, const WorkerInfo& worker);
-void write(const transport::Writer& writer, const Assignment& assignment);
-void write(const transport::Writer& writer, const Result& result);
-void write(const transport::Writer& writer, const Control& control);
+// Every write tags the sample with `key` (an HMAC-SHA256 of its content: the topic's name, then
+// each field in order, strings and sequences with their lengths, numbers as their bits) and every
+// *_from checks the tag: with a secret, a sample whose tag is missing or wrong throws
+// UnauthenticSample and must be dropped. Without one (PoolKey{}), nothing is tagged or checked.
+void write(const transport::Writer& writer, const Submission& submission, const PoolKey& key = {});
+void write(const transport::Writer& writer, const Progress& progress, const PoolKey& key = {});
+void write(const transport::Writer& writer, const WorkerInfo& worker, const PoolKey& key = {});
+void write(const transport::Writer& writer, const Assignment& assignment, const PoolKey& key = {});
+void write(const transport::Writer& writer, const Result& result, const PoolKey& key = {});
+void write(const transport::Writer& writer, const Control& control, const PoolKey& key = {});
+
+/// A sample read without a valid tag under the pool's secret: a participant that does not hold
+/// the secret wrote it, or it was changed on the way.
+class UnauthenticSample : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
 
 // `sample` points at the topic's generated type (what transport::Reader::take hands out);
-// result_from throws std::invalid_argument for a status or metric this build does not know
-Submission submission_from(const void* sample);
-Progress progress_from(const void* sample);
-WorkerInfo worker_from(const void* sample);
-Assignment assignment_from(const void* sample);
-Result result_from(const void* sample);
-Control control_from(const void* sample);
+// result_from throws std::invalid_argument for a status or metric this build does not know; each
+// throws UnauthenticSample (a std::invalid_argument) if `key` holds a secret the tag fails
+Submission submission_from(const void* sample, const PoolKey& key = {});
+Progress progress_from(const void* sample, const PoolKey& key = {});
+WorkerInfo worker_from(const void* sample, const PoolKey& key = {});
+Assignment assignment_from(const void* sample, const PoolKey& key = {});
+Result result_from(const void* sample, const PoolKey& key = {});
+Control control_from(const void* sample, const PoolKey& key = {});
 
 /// The key of an instance-state sample (no valid data): the worker id of a WorkerStatus sample.
 std::string worker_key_from(const void* sample);
