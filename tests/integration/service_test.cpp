@@ -1207,6 +1207,166 @@ TEST(Service, ASaltelliDropJobSaysTheSpeedExplainsTheHicAndTheOrientationNothing
 
 // a bad option is bad input for the services as for the command: exit 2, the option named, no
 // DDS participant or store created
+// a secret file as a pool keeps it: 32 bytes, readable by its owner only
+std::filesystem::path secret_file(const TempDir& dir, const std::string& name,
+                                  const std::string& secret) {
+  const auto file = dir.write(name, secret + "\n");
+  std::filesystem::permissions(
+      file, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  return file;
+}
+
+// `arguments` with `--secret-file FILE` after them
+std::vector<std::string> with_secret(std::vector<std::string> arguments,
+                                     const std::filesystem::path& file) {
+  arguments.insert(arguments.end(), {"--secret-file", file.string()});
+  return arguments;
+}
+
+// a participant that is not of the pool: it writes what it likes on the pool's domain
+struct Rogue {
+  explicit Rogue(const std::string& domain)
+      : participant(
+            (service::default_to_loopback(), static_cast<dds_domainid_t>(std::stoi(domain)))),
+        submit_topic(participant, transport::Channel::kJobSubmit),
+        result_topic(participant, transport::Channel::kCaseResult),
+        submit(participant, submit_topic),
+        result(participant, result_topic) {}
+  // a result for case `index` of job `job` in the name of `worker`, with a criterion no case
+  // of the job can have
+  void forge(const std::string& job, std::uint32_t index, const std::string& worker,
+             const service::PoolKey& key) const {
+    service::Result forged;
+    forged.job = job;
+    forged.case_index = index;
+    forged.worker = worker;
+    forged.attempt = 1;
+    forged.outcome.status = study::CaseStatus::kOk;
+    forged.outcome.metrics.hic15_main = 99999.0;
+    forged.outcome.result_json = R"({"forged":true})";
+    // untagged, and tagged under `key`
+    service::write(result, forged);
+    service::write(result, forged, key);
+  }
+  transport::Participant participant;
+  transport::Topic submit_topic;
+  transport::Topic result_topic;
+  transport::Writer submit;
+  transport::Writer result;
+};
+
+// how many of `rows` hold the rogue's forged criterion
+std::size_t forged_rows(const std::vector<store::CaseRow>& rows) {
+  return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const auto& row) {
+    return row.metrics.hic15_main == std::optional<double>(99999.0);
+  }));
+}
+
+// a rogue forges results for every case of `job` while one of them runs on `worker`, for as long
+// as the job runs; returns once every case has a terminal result (false after two minutes)
+bool forge_while_running(const Rogue& rogue, const Pool& pool, const std::string& job,
+                         std::uint32_t cases, const ServiceProcess& worker,
+                         const service::PoolKey& key) {
+  if (!wait_for([&] { return a_case_runs(pool.store, job); }, std::chrono::seconds(60)))
+    return false;
+  return wait_for(
+      [&] {
+        // each case while it runs: the job (by name, as on the wire), the attempt and the worker
+        // the coordinator waits for
+        for (std::uint32_t i = 0; i < cases; ++i) rogue.forge(job, i, worker_id(worker), key);
+        return all_finished(rows_of(pool.store, job), cases);
+      },
+      std::chrono::seconds(120));
+}
+
+TEST(Service, WithAPoolSecretARogueNeitherSubmitsAJobNorStoresAForgedResult) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 27);
+  const auto secret = secret_file(dir, "pool.secret", "the pool's secret, 32 bytes long");
+  const service::PoolKey stranger =
+      service::PoolKey::from_bytes("a stranger's secret, not ours!!!");
+  ServiceProcess coordinator(with_secret(pool.coordinator(), secret), pool.log);
+  ServiceProcess worker(with_secret(pool.worker(), secret), pool.log);
+  const Rogue rogue(pool.domain);
+  ASSERT_TRUE(
+      wait_for([&] { return rogue.submit.matched_readers() > 0; }, std::chrono::seconds(30)))
+      << testing::read_text(pool.log);
+
+  // the rogue's own job, untagged and tagged under another secret: neither is run nor answered
+  service::Submission submission{"rogue-1", "rogue", slow_job("rogue", 2), "rogue.toml", "rogue"};
+  service::write(rogue.submit, submission);
+  submission.id = "rogue-2";
+  service::write(rogue.submit, submission, stranger);
+
+  // the pool's own job through the cli with the secret; the rogue forges every case's result
+  const auto job = dir.write("guarded.toml", slow_job("guarded", 4));
+  const auto submit = run_process(with_secret(pool.submit(job), secret), dir.path());
+  ASSERT_EQ(submit.exit_code, 0) << submit.err << testing::read_text(pool.log);
+  ASSERT_TRUE(forge_while_running(rogue, pool, "guarded", 4, worker, stranger))
+      << testing::read_text(pool.log);
+  const auto rows = rows_of(pool.store, "guarded");
+  EXPECT_EQ(forged_rows(rows), 0U);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.status, "ok");
+    EXPECT_EQ(row.worker, worker_id(worker));
+    EXPECT_EQ(row.result_json.find("forged"), std::string::npos);
+  }
+  EXPECT_FALSE(store::Store(pool.store).job("rogue").has_value());
+  const std::string log = testing::read_text(pool.log);
+  EXPECT_NE(log.find("dropped: a JobSubmit sample without a valid HMAC"), std::string::npos) << log;
+  EXPECT_NE(log.find("dropped: a CaseResult sample without a valid HMAC"), std::string::npos)
+      << log;
+  // the cli without the secret is not answered either: its job is never accepted
+  const auto open_submit = run_process(
+      {CRASHSWEEP_BINARY, "submit", job.string(), "--domain", pool.domain, "--timeout-s", "3"},
+      dir.path());
+  EXPECT_EQ(open_submit.exit_code, 3) << open_submit.out << open_submit.err;
+}
+
+TEST(Service, WithoutAPoolSecretTheSameForgeryIsStored) {
+  // the trust assumption of an open pool, shown: the forgery the secret stops is real
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 29);
+  ServiceProcess coordinator(pool.coordinator(), pool.log);
+  ServiceProcess worker(pool.worker(), pool.log);
+  const Rogue rogue(pool.domain);
+  const auto job = dir.write("open.toml", slow_job("open", 3));
+  ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
+  ASSERT_TRUE(forge_while_running(rogue, pool, "open", 3, worker, service::PoolKey{}))
+      << testing::read_text(pool.log);
+  EXPECT_GE(forged_rows(rows_of(pool.store, "open")), 1U);
+}
+
+TEST(Service, AWorkerWithoutThePoolSecretGetsNoCases) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 28);
+  const auto secret = secret_file(dir, "pool.secret", "the pool's secret, 32 bytes long");
+  const auto wrong = secret_file(dir, "wrong.secret", "a stranger's secret, not ours!!!");
+  ServiceProcess coordinator(with_secret(pool.coordinator(), secret), pool.log);
+  ServiceProcess outsider(pool.worker(), pool.log);
+  ServiceProcess impostor(with_secret(pool.worker(), wrong), pool.log);
+  const auto job = dir.write("members.toml", slow_job("members", 3));
+  ASSERT_EQ(run_process(with_secret(pool.submit(job), secret), dir.path()).exit_code, 0);
+  // long enough for either to be handed a case, were it seen (a worker announces every second)
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  for (const auto& row : rows_of(pool.store, "members")) EXPECT_EQ(row.status, "pending");
+  ServiceProcess member(with_secret(pool.worker(), secret), pool.log);
+  ASSERT_TRUE(wait_for([&] { return all_finished(rows_of(pool.store, "members"), 3); },
+                       std::chrono::seconds(120)))
+      << testing::read_text(pool.log);
+  for (const auto& row : rows_of(pool.store, "members")) {
+    EXPECT_EQ(row.status, "ok");
+    EXPECT_EQ(row.worker, worker_id(member));
+  }
+  const std::string log = testing::read_text(pool.log);
+  EXPECT_NE(log.find(fmt::format("dropped: a WorkerStatus sample without a valid HMAC under the "
+                                 "pool secret (worker id {})",
+                                 worker_id(outsider))),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find(fmt::format("(worker id {})", worker_id(impostor))), std::string::npos) << log;
+}
+
 TEST(Service, ABadServiceOptionIsExit2) {
   const TempDir dir;
   const auto store = dir.path() / "store.db";
