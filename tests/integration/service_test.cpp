@@ -1210,7 +1210,7 @@ TEST(Service, ASaltelliDropJobSaysTheSpeedExplainsTheHicAndTheOrientationNothing
 // a secret file as a pool keeps it: 32 bytes, readable by its owner only
 std::filesystem::path secret_file(const TempDir& dir, const std::string& name,
                                   const std::string& secret) {
-  const auto file = dir.write(name, secret + "\n");
+  auto file = dir.write(name, secret + "\n");
   std::filesystem::permissions(
       file, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
   return file;
