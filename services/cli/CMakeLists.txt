@@ -1,6 +1,7 @@
 # the crashsweep command; its commands are a library so tests can call them in-process
 add_library(crashsweep_cli_commands STATIC src/criteria_command.cpp src/crash_table.cpp src/simulate_command.cpp src/parameters_command.cpp
-  src/ride_command.cpp src/svg_plot.cpp src/channel_source.cpp src/compare_command.cpp src/markup_text.cpp)
+  src/ride_command.cpp src/svg_plot.cpp src/channel_source.cpp src/compare_command.cpp src/markup_text.cpp
+  src/shell_completion.cpp)
 target_include_directories(crashsweep_cli_commands PUBLIC src)
 target_link_libraries(crashsweep_cli_commands
   PUBLIC crashsweep_runner crashsweep_channels crashsweep_criteria crashsweep_study CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -53,3 +54,14 @@ target_link_libraries(crashsweep PRIVATE crashsweep_cli_commands crashsweep_serv
 # `crashsweep run` starts these
 add_dependencies(crashsweep crashsweep-coordinator crashsweep-worker)
 crashsweep_apply_warnings(crashsweep)
+
+# the bash completion an install carries, written by the program itself from its own options
+set(crashsweep_completion ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/bash-completion/completions/crashsweep)
+add_custom_command(OUTPUT ${crashsweep_completion}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+  COMMAND crashsweep completion bash > ${crashsweep_completion}
+  DEPENDS crashsweep
+  COMMENT "Writing the bash completion of crashsweep")
+add_custom_target(crashsweep_completion ALL DEPENDS ${crashsweep_completion})
+install(FILES ${crashsweep_completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+  COMPONENT runtime)

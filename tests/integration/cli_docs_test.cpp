@@ -45,6 +45,27 @@ TEST(CliDocs, TheArchitecturesParameterSectionIsTheParameterTable) {
       testing::run_process({CRASHSWEEP_BINARY, "parameters", "rollover"}, dir.path()).exit_code, 2);
 }
 
+TEST(CliDocs, TheBashCompletionOffersSubcommandsAndOptionsOfWhatIsTyped) {
+  const testing::TempDir dir;
+  const auto script = testing::run_process({CRASHSWEEP_BINARY, "completion", "bash"}, dir.path());
+  ASSERT_EQ(script.exit_code, 0) << script.err;
+  const auto file = dir.write("crashsweep.bash", script.out);
+  // bash completes as it would at a prompt: the words typed, the word under the cursor
+  const auto complete = [&](const std::string& words) {
+    const std::string line = "source " + file.string() + "; COMP_WORDS=(" + words +
+                             "); COMP_CWORD=$((${#COMP_WORDS[@]} - 1)); _crashsweep; "
+                             "echo \"${COMPREPLY[@]}\"";
+    return testing::run_process({"/bin/bash", "-c", line}, dir.path()).out;
+  };
+  EXPECT_EQ(complete("crashsweep ru"), "run\n");
+  EXPECT_EQ(complete("crashsweep store ch"), "check\n");
+  EXPECT_EQ(complete("crashsweep submit --secret"), "--secret-file\n");
+  // an option of another subcommand is not offered
+  EXPECT_EQ(complete("crashsweep query --secret"), "\n");
+  EXPECT_EQ(testing::run_process({CRASHSWEEP_BINARY, "completion", "zsh"}, dir.path()).exit_code,
+            2);
+}
+
 TEST(CliDocs, NothingPointsOutsideTheRepository) {
   const fs::path root(CRASHSWEEP_SOURCE_DIR);
   std::size_t read_files = 0;

@@ -21,6 +21,7 @@
 #include "ride_command.hpp"
 #include "sensitivity_command.hpp"
 #include "service_commands.hpp"
+#include "shell_completion.hpp"
 #include "simulate_command.hpp"
 #include "store_command.hpp"
 
@@ -344,6 +345,14 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"table", "csv", "json"}))
       ->capture_default_str();
 
+  // crashsweep completion bash
+  std::string shell = "bash";
+  CLI::App* completion_command = app.add_subcommand(
+      "completion", "Print a shell completion script: source <(crashsweep completion bash)");
+  completion_command->add_option("shell", shell, "the shell")
+      ->check(CLI::IsMember({"bash"}))
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -367,6 +376,10 @@ int main(int argc, char** argv) {
     return run_parameters(parameters_scenario, parameters_markdown, std::cout, std::cerr);
   if (ride_command->parsed()) return run_ride_command(ride_options, std::cout, std::cerr);
   if (sensitivity_command->parsed()) return run_sensitivity(sensitivity, std::cout, std::cerr);
+  if (completion_command->parsed()) {
+    std::cout << bash_completion(app, "crashsweep");
+    return kExitOk;
+  }
   if (query_command->parsed()) {
     query.colour = colour_for(STDOUT_FILENO);
     return run_query(query, std::cout, std::cerr);
