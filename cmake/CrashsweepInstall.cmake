@@ -38,3 +38,28 @@ install(TARGETS crashsweep crashsweep-coordinator crashsweep-worker
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 # every program that reads the data links the layout library: its data are staged before it runs
 add_dependencies(crashsweep_layout crashsweep_share)
+
+# the system services (systemd looks in <prefix>/lib/systemd/system for /usr and /usr/local)
+install(FILES deploy/systemd/crashsweep-coordinator.service deploy/systemd/crashsweep-worker@.service
+  DESTINATION lib/systemd/system COMPONENT runtime)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+
+# `cpack -G DEB`: one Debian package of the programs, the data and the units, installed under /usr;
+# its Depends are what dpkg-shlibdeps finds the programs linked against
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME crashsweep)
+set(CPACK_PACKAGE_VENDOR "crashsweep")
+set(CPACK_PACKAGE_CONTACT "crashsweep developers <crashsweep@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "parametric crash studies of motorcyclists and pedestrians on a pool of workers")
+set(CPACK_PACKAGE_DESCRIPTION
+  "A 15-segment human body on ODE rides a motorcycle into a vehicle, then the road; sweep jobs are
+expanded by a coordinator and run by workers over Cyclone DDS, with head and chest injury criteria
+(HIC15, 3 ms clip) kept in a SQLite store.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "file:///usr/share/doc/crashsweep/README.md")
+include(CPack)

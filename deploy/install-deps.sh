@@ -25,6 +25,9 @@ packages=(
   # crashsweep report: three.js for its 3-D replay (built into the program), and the browser
   # that tests the pages (headless Chromium driven through chromedriver)
   libjs-three chromium chromium-driver
+  # the package test (cpack's .deb, its units verified) and the multihost test (network
+  # namespaces, a bridge, ping between them)
+  dpkg-dev systemd iproute2 iputils-ping
   # style checks; a compiler cache for repeated builds; clang with libFuzzer for the fuzz targets
   clang-format clang-tidy ccache clang
   # scripts (run-clang-tidy, the thesis comparison)

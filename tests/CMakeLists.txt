@@ -121,6 +121,20 @@ add_test(NAME faults.full_disk
     ${CMAKE_CURRENT_BINARY_DIR}/faults-full-disk 84)
 set_tests_properties(faults.full_disk PROPERTIES LABELS integration)
 
+# the Debian package (cpack) unpacked into a scratch root and run from there with the source and
+# build trees hidden; its systemd units verified there (root, as in CI): domain 93
+add_test(NAME package.deb
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/package_test.sh ${PROJECT_SOURCE_DIR}
+    ${PROJECT_BINARY_DIR} 93)
+set_tests_properties(package.deb PROPERTIES LABELS package)
+
+# a pool across three network namespaces on 192.0.2.0/24, unicast discovery, one worker's link
+# taken down mid-job (root, as in CI; it fails, never skips, without): domain 94
+add_test(NAME multihost.link_down
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/multihost/pool_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/multihost 94)
+set_tests_properties(multihost.link_down PROPERTIES LABELS multihost)
+
 if(CRASHSWEEP_FUZZ)
   add_subdirectory(fuzz)
 endif()
