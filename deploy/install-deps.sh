@@ -28,6 +28,8 @@ packages=(
   # the package test (cpack's .deb, its units verified) and the multihost test (network
   # namespaces, a bridge, ping between them)
   dpkg-dev systemd iproute2 iputils-ping
+  # the Slurm batch script's test: a single-node Slurm of the test's own
+  slurm-wlm
   # style checks; a compiler cache for repeated builds; clang with libFuzzer for the fuzz targets
   clang-format clang-tidy ccache clang
   # scripts (run-clang-tidy, the thesis comparison)

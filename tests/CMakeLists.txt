@@ -135,6 +135,13 @@ add_test(NAME multihost.link_down
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/multihost 94)
 set_tests_properties(multihost.link_down PROPERTIES LABELS multihost)
 
+# deploy/slurm/crashsweep-workers.sbatch on a single-node Slurm (Debian's slurm-wlm) of the
+# test's own, in a network namespace with loopback only (root, as in CI): domain 95
+add_test(NAME slurm.workers
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/slurm_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm 95)
+set_tests_properties(slurm.workers PROPERTIES LABELS slurm TIMEOUT 300)
+
 if(CRASHSWEEP_FUZZ)
   add_subdirectory(fuzz)
 endif()
