@@ -330,11 +330,16 @@ TEST(Messages, ASecretFileMustBeLongEnoughAndPrivate) {
   const PoolKey key = PoolKey::from_file(file);
   // the trailing newline is not part of the secret
   EXPECT_EQ(key.tag("x"), PoolKey::from_bytes("0123456789abcdef0123456789abcdef").tag("x"));
+  // its group may read it (a service's), never change it; others may do neither
   std::filesystem::permissions(file, std::filesystem::perms::group_read,
                                std::filesystem::perm_options::add);
-  EXPECT_THROW((void)PoolKey::from_file(file), std::invalid_argument);
-  std::filesystem::permissions(file, std::filesystem::perms::group_read,
-                               std::filesystem::perm_options::remove);
+  EXPECT_NO_THROW((void)PoolKey::from_file(file));
+  for (const auto bit :
+       {std::filesystem::perms::group_write, std::filesystem::perms::others_read}) {
+    std::filesystem::permissions(file, bit, std::filesystem::perm_options::add);
+    EXPECT_THROW((void)PoolKey::from_file(file), std::invalid_argument);
+    std::filesystem::permissions(file, bit, std::filesystem::perm_options::remove);
+  }
   std::ofstream(file) << "short\n";
   EXPECT_THROW((void)PoolKey::from_file(file), std::invalid_argument);
   std::filesystem::remove(file);

@@ -14,13 +14,14 @@
 namespace crashsweep::service {
 
 PoolKey PoolKey::from_file(const std::filesystem::path& file) {
-  // a secret others can read is no secret: refused as ssh refuses such a key
+  // a secret others can read is no secret; its group may read it (a Kubernetes Secret mounted
+  // 0440 for the pod's fsGroup, a systemd credential) but never change it
   struct stat status {};
   if (::stat(file.c_str(), &status) != 0)
     throw std::invalid_argument(fmt::format("--secret-file {}: cannot be read", file.string()));
-  if ((status.st_mode & (S_IRWXG | S_IRWXO)) != 0)
+  if ((status.st_mode & (S_IRWXO | S_IWGRP | S_IXGRP)) != 0)
     throw std::invalid_argument(fmt::format(
-        "--secret-file {}: group or others may read or write it (mode {:o}); chmod 600 it",
+        "--secret-file {}: others may use it or its group change it (mode {:o}); chmod 600 it",
         file.string(), status.st_mode & 0777U));
   std::ifstream input(file, std::ios::binary);
   if (!input)

@@ -16,8 +16,9 @@ class PoolKey {
   PoolKey() = default;
 
   /// The secret in `file`: its bytes, less a trailing newline.
-  /// @throws std::invalid_argument naming the file if it cannot be read, is readable or writable
-  ///   by group or others (chmod 600 it), or holds fewer than kMinimumBytes bytes.
+  /// @throws std::invalid_argument naming the file if it cannot be read, others may read or
+  ///   write it or its group write it (chmod 600 it; 640 lets a service's group read it), or it
+  ///   holds fewer than kMinimumBytes bytes.
   static PoolKey from_file(const std::filesystem::path& file);
 
   /// The secret `bytes` themselves (tests, the fuzz targets).
