@@ -32,8 +32,8 @@ packages=(
   slurm-wlm
   # style checks; a compiler cache for repeated builds; clang with libFuzzer for the fuzz targets
   clang-format clang-tidy ccache clang
-  # scripts (run-clang-tidy, the thesis comparison)
-  python3
+  # scripts (run-clang-tidy, the thesis comparison; the deployment check reads YAML)
+  python3 python3-yaml
 )
 
 sudo_cmd=()

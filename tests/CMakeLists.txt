@@ -142,6 +142,13 @@ add_test(NAME slurm.workers
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm 95)
 set_tests_properties(slurm.workers PROPERTIES LABELS slurm TIMEOUT 300)
 
+# the deployment files (systemd units, the Slurm script, the Kubernetes manifests, the container
+# file) against the programs' own --help and each other (tests/deploy/check_deployment.py)
+add_test(NAME deploy.files
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/deploy/check_deployment.py
+    ${PROJECT_SOURCE_DIR} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(deploy.files PROPERTIES LABELS deploy)
+
 if(CRASHSWEEP_FUZZ)
   add_subdirectory(fuzz)
 endif()
