@@ -3,7 +3,8 @@
 // picks: any strings (empty, huge, not UTF-8), any numbers (NaN, infinities, negative counts),
 // sequences of any length and content; enums within their IDL range (Cyclone's deserializer
 // refuses others before they reach us). A sample that is not one of ours must come back as
-// std::invalid_argument; anything else escaping, a crash or a sanitizer report is a finding.
+// std::invalid_argument; anything else escaping, a crash or a sanitizer report is a finding. The
+// samples are read both in an open pool and under a secret, their tags fuzzed too.
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -47,12 +48,17 @@ extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
   Strings strings(bytes);
   std::vector<crashsweep_CaseParameter> parameters;
   std::vector<crashsweep_Metric> metrics;
+  // read in an open pool or under a secret (any tag then refused as UnauthenticSample, a
+  // std::invalid_argument, unless it is right)
+  static const service::PoolKey secret = service::PoolKey::from_bytes("a fuzzed pool's secret!");
+  const service::PoolKey key = bytes.ConsumeBool() ? secret : service::PoolKey{};
   try {
     switch (bytes.ConsumeIntegralInRange<int>(0, 5)) {
       case 0: {
         crashsweep_JobSubmit s{strings.next(), strings.next(), strings.next(), strings.next(),
                                strings.next()};
-        (void)service::submission_from(&s);
+        s.mac = strings.next();
+        (void)service::submission_from(&s, key);
         break;
       }
       case 1: {
@@ -69,7 +75,8 @@ extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
         s.cases_per_second = bytes.ConsumeFloatingPoint<double>();
         s.eta_s = bytes.ConsumeFloatingPoint<double>();
         s.message = strings.next();
-        (void)service::progress_from(&s);
+        s.mac = strings.next();
+        (void)service::progress_from(&s, key);
         break;
       }
       case 2: {
@@ -81,8 +88,10 @@ extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
         s.free_slots = bytes.ConsumeIntegral<std::uint32_t>();
         s.cases_completed = bytes.ConsumeIntegral<std::uint64_t>();
         s.model_version = strings.next();
-        (void)service::worker_from(&s);
+        s.mac = strings.next();
+        // the key alone first: worker_from may refuse the sample
         (void)service::worker_key_from(&s);
+        (void)service::worker_from(&s, key);
         break;
       }
       case 3: {
@@ -102,7 +111,8 @@ extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
         s.parameters._length = static_cast<std::uint32_t>(parameters.size());
         s.parameters._maximum = s.parameters._length;
         s.parameters._buffer = parameters.data();
-        (void)service::assignment_from(&s);
+        s.mac = strings.next();
+        (void)service::assignment_from(&s, key);
         break;
       }
       case 4: {
@@ -123,13 +133,15 @@ extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
         s.metrics._maximum = s.metrics._length;
         s.metrics._buffer = metrics.data();
         s.result_json = strings.next();
-        (void)service::result_from(&s);
+        s.mac = strings.next();
+        (void)service::result_from(&s, key);
         break;
       }
       default: {
         crashsweep_JobControl s{strings.next(),
                                 any_of<crashsweep_ControlAction>(bytes, crashsweep_CONTROL_CANCEL)};
-        (void)service::control_from(&s);
+        s.mac = strings.next();
+        (void)service::control_from(&s, key);
         break;
       }
     }
