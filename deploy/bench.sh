@@ -9,4 +9,5 @@ build/release/bin/crashsweep_criteria_bench --benchmark_repetitions=5 --benchmar
 build/release/bin/crashsweep_body_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 build/release/bin/crashsweep_crash_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 build/release/bin/crashsweep_ride_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+build/release/bin/crashsweep_crash_profile
 CYCLONEDDS_URI="file://$PWD/deploy/cyclonedds/loopback.xml" build/release/bin/crashsweep_service_bench

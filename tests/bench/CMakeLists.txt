@@ -31,3 +31,9 @@ add_dependencies(crashsweep_service_bench crashsweep crashsweep-coordinator cras
 add_test(NAME bench.service_smoke COMMAND crashsweep_service_bench --quick)
 set_tests_properties(bench.service_smoke PROPERTIES LABELS bench
   ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml;CRASHSWEEP_BENCH_DOMAIN=70")
+
+# where a crash case's CPU time goes, by phase, over the nine Table 7-1 cases (deploy/bench.sh)
+add_executable(crashsweep_crash_profile crash_profile.cpp)
+target_link_libraries(crashsweep_crash_profile PRIVATE crashsweep_sim fmt::fmt)
+add_test(NAME bench.crash_profile_smoke COMMAND crashsweep_crash_profile --quick)
+set_tests_properties(bench.crash_profile_smoke PROPERTIES LABELS bench)

@@ -309,6 +309,29 @@ TEST(CrashCase, TwoRunsAreBitIdentical) {
   EXPECT_EQ(first.main_impact->head.hic15.value, second.main_impact->head.hic15.value);
 }
 
+TEST(CrashCase, TimingTheStepsChangesNothingAndCoversEveryStep) {
+  CrashCase crash;
+  crash.duration_s = 0.3;
+  crash.coarse_step_factor = 10;
+  const CrashResult plain = run(crash);
+  StepTimes times;
+  const CrashResult timed = run_crash(crash, models().body, models().laws, models().ptw,
+                                      scene_constants_file(), nullptr, &times);
+  for (std::size_t i = 0; i < plain.sensors.channels.size(); ++i)
+    EXPECT_EQ(plain.sensors.channels[i].values, timed.sensors.channels[i].values);
+  // one entry per step, ending where the run ended, the fine ones counted as the run counts them
+  ASSERT_EQ(times.step_end_s.size(), timed.steps);
+  ASSERT_EQ(times.step_wall_s.size(), timed.steps);
+  EXPECT_NEAR(times.step_end_s.back(), timed.simulated_s, 1e-12);
+  EXPECT_EQ(
+      static_cast<std::size_t>(std::count(times.step_fine.begin(), times.step_fine.end(), true)),
+      timed.fine_steps);
+  EXPECT_TRUE(std::is_sorted(times.step_end_s.begin(), times.step_end_s.end()));
+  EXPECT_GT(times.setup_cpu_s, 0.0);
+  EXPECT_GT(times.report_cpu_s, 0.0);
+  for (const double wall_s : times.step_wall_s) EXPECT_GE(wall_s, 0.0);
+}
+
 TEST(CrashCase, RecordingThePosesChangesNothingAndFollowsTheBodies) {
   CrashCase crash;
   crash.duration_s = 0.6;

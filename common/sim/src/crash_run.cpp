@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -122,7 +124,7 @@ class CrashScene {
  public:
   CrashScene(const CrashCase& crash, const BodyModel& body_model, const ContactTable& laws,
              const PtwModel& ptw_model, const SceneConstants& scene);
-  CrashResult run(PoseRecording* recording);
+  CrashResult run(PoseRecording* recording, StepTimes* step_times);
 
  private:
   void describe_shapes(PoseRecording& recording) const;
@@ -623,7 +625,7 @@ void CrashScene::record_frame(PoseRecording& recording, const std::vector<Contac
   }
 }
 
-CrashResult CrashScene::run(PoseRecording* recording) {
+CrashResult CrashScene::run(PoseRecording* recording, StepTimes* step_times) {
   const double fine_s = crash_.step_s;
   const auto total_samples = static_cast<std::size_t>(std::ceil(crash_.duration_s / fine_s - 1e-9));
   const auto coarse = static_cast<std::size_t>(crash_.coarse_step_factor);
@@ -652,6 +654,8 @@ CrashResult CrashScene::run(PoseRecording* recording) {
   }
 
   while (sample < total_samples) {
+    const auto step_start = step_times != nullptr ? std::chrono::steady_clock::now()
+                                                  : std::chrono::steady_clock::time_point{};
     const double time_s = static_cast<double>(sample) * fine_s;
     // the fine step while anything hard is near, the coarse one otherwise
     const bool main_impact =
@@ -680,6 +684,12 @@ CrashResult CrashScene::run(PoseRecording* recording) {
     sample += samples;
     ++result.steps;
     if (samples == 1) ++result.fine_steps;
+    if (step_times != nullptr) {
+      step_times->step_end_s.push_back(static_cast<double>(sample) * fine_s);
+      step_times->step_wall_s.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count());
+      step_times->step_fine.push_back(samples == 1);
+    }
     if (recording != nullptr && static_cast<double>(sample) * fine_s + 1e-12 >= next_frame_s) {
       record_frame(*recording, penalty_->shapes(), static_cast<double>(sample) * fine_s);
       while (next_frame_s <= static_cast<double>(sample) * fine_s + 1e-12)
@@ -743,6 +753,7 @@ CrashResult CrashScene::run(PoseRecording* recording) {
     }
   }
 
+  const double report_start_cpu_s = step_times != nullptr ? thread_cpu_s() : 0.0;
   result.simulated_s = static_cast<double>(sample) * fine_s;
   // the last frame where the run ended (a divergence or a rest between two frames)
   if (recording != nullptr && recording->times_s.back() < result.simulated_s)
@@ -766,6 +777,7 @@ CrashResult CrashScene::run(PoseRecording* recording) {
     result.throw_distance_m = std::hypot(moved.x(), moved.y());
   }
   if (result.sensors.channels.front().values.size() >= 2) report_crash(result);
+  if (step_times != nullptr) step_times->report_cpu_s = thread_cpu_s() - report_start_cpu_s;
   return result;
 }
 
@@ -817,9 +829,14 @@ void require_valid(const CrashCase& crash) {
 
 CrashResult run_crash(const CrashCase& crash, const BodyModel& body, const ContactTable& contacts,
                       const PtwModel& ptw, const SceneConstants& scene_constants,
-                      PoseRecording* recording) {
+                      PoseRecording* recording, StepTimes* step_times) {
   require_valid(crash);
+  const double setup_start_cpu_s = step_times != nullptr ? thread_cpu_s() : 0.0;
   CrashScene scene(crash, body, contacts, ptw, scene_constants);
+  if (step_times != nullptr) {
+    *step_times = StepTimes{};
+    step_times->setup_cpu_s = thread_cpu_s() - setup_start_cpu_s;
+  }
   if (recording != nullptr) {
     recording->shapes.clear();
     recording->times_s.clear();
@@ -827,7 +844,13 @@ CrashResult run_crash(const CrashCase& crash, const BodyModel& body, const Conta
     if (!(recording->interval_s > 0.0))
       throw std::invalid_argument("a pose recording's interval must be positive");
   }
-  return scene.run(recording);
+  return scene.run(recording, step_times);
+}
+
+double thread_cpu_s() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 }  // namespace crashsweep::sim

@@ -18,6 +18,7 @@
 #include <crashsweep/sim/pose_recording.hpp>
 #include <crashsweep/sim/ptw_model.hpp>
 #include <crashsweep/sim/scene_constants.hpp>
+#include <crashsweep/sim/step_times.hpp>
 
 namespace crashsweep::sim {
 
@@ -141,10 +142,11 @@ struct CrashResult {
 /// "diverged" with a message naming bodies and time. Throws std::invalid_argument for an invalid
 /// case or an unknown vehicle, DataFileError for a bad vehicle file, std::out_of_range for a
 /// missing contact law, std::logic_error if the scene starts with parts overlapping (a model-data
-/// error). With `recording`, every shape's pose at its interval too (for a replay); recording
-/// only reads the scene, so the result is the same bit for bit.
+/// error). With `recording`, every shape's pose at its interval too (for a replay); with
+/// `step_times`, the CPU time of the set-up, of each step and of the report (a profile). Both
+/// only read, so the result is the same bit for bit.
 CrashResult run_crash(const CrashCase& crash, const BodyModel& body, const ContactTable& contacts,
                       const PtwModel& ptw, const SceneConstants& scene = scene_constants_file(),
-                      PoseRecording* recording = nullptr);
+                      PoseRecording* recording = nullptr, StepTimes* step_times = nullptr);
 
 }  // namespace crashsweep::sim
