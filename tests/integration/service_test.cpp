@@ -1321,6 +1321,17 @@ TEST(Service, WithAPoolSecretARogueNeitherSubmitsAJobNorStoresAForgedResult) {
       {CRASHSWEEP_BINARY, "submit", job.string(), "--domain", pool.domain, "--timeout-s", "3"},
       dir.path());
   EXPECT_EQ(open_submit.exit_code, 3) << open_submit.out << open_submit.err;
+  EXPECT_NE(open_submit.err.find("ignores a client without it: --secret-file"), std::string::npos)
+      << open_submit.err;
+  // and a cli under another secret drops the coordinator's statuses, and says so
+  const auto wrong = secret_file(dir, "wrong.secret", "a stranger's secret, not ours!!!");
+  const auto status = run_process(
+      with_secret({CRASHSWEEP_BINARY, "status", "guarded", "--domain", pool.domain}, wrong),
+      dir.path());
+  EXPECT_EQ(status.exit_code, 3) << status.out << status.err;
+  EXPECT_NE(status.err.find("without a valid HMAC under this client's secret were dropped"),
+            std::string::npos)
+      << status.err;
 }
 
 TEST(Service, WithoutAPoolSecretTheSameForgeryIsStored) {

@@ -84,7 +84,9 @@ bool ServiceClient::follow(const std::function<bool(const service::Progress&)>& 
       try {
         finished = each(service::progress_from(sample, key_));
       } catch (const service::UnauthenticSample&) {
-        // not from the pool's coordinator: a progress nobody may act on, dropped
+        // not from the pool's coordinator: a progress nobody may act on, dropped (and counted,
+        // for the hint when no answer comes)
+        ++dropped_;
       }
     });
     if (finished) return true;
@@ -93,6 +95,17 @@ bool ServiceClient::follow(const std::function<bool(const service::Progress&)>& 
     (void)status_waitset_.wait(nanoseconds(std::min<Clock::duration>(left, kSlice)));
   }
   return false;
+}
+
+std::string ServiceClient::secret_hint() const {
+  if (dropped_ > 0)
+    return fmt::format(
+        " ({} status sample(s) without a valid HMAC under this client's secret were dropped: "
+        "does the coordinator have the same --secret-file?)",
+        dropped_);
+  if (!key_.present())
+    return " (a coordinator with a pool secret ignores a client without it: --secret-file)";
+  return {};
 }
 
 }  // namespace crashsweep::cli

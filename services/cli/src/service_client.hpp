@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -42,6 +43,14 @@ class ServiceClient {
               std::chrono::milliseconds timeout, const std::atomic<bool>& interrupted,
               const std::function<bool()>& give_up = {});
 
+  /// How many statuses follow() dropped for a missing or wrong tag (a coordinator without this
+  /// client's secret, or with one where the client has none).
+  [[nodiscard]] std::uint64_t dropped_statuses() const { return dropped_; }
+
+  /// What to add to "no answer": the likeliest cause if statuses were dropped, else a reminder
+  /// that a pool with a secret ignores a client without it. Empty in neither case.
+  [[nodiscard]] std::string secret_hint() const;
+
  private:
   void wait_matched(const transport::Writer& writer, std::chrono::milliseconds timeout,
                     const char* what);
@@ -54,6 +63,7 @@ class ServiceClient {
   transport::Writer submit_writer_;
   transport::Reader status_reader_;
   transport::Writer control_writer_;
+  std::uint64_t dropped_ = 0;
   transport::WaitSet status_waitset_;
 };
 

@@ -247,7 +247,7 @@ int submit_job(const std::filesystem::path& job_file, bool wait, const ServiceOp
     const auto answer =
         follow_submission(client, job.name, submission, options, interrupted, wait, err);
     if (!answer) {
-      err << "crashsweep submit: the coordinator did not answer\n";
+      err << "crashsweep submit: the coordinator did not answer" << client.secret_hint() << '\n';
       return kExitServiceUnavailable;
     }
     if (answer->state == JobState::kRejected || service::is_terminal(answer->state)) {
@@ -290,12 +290,14 @@ int job_status(const std::string& job, bool watch, const ServiceOptions& options
     if (!job.empty()) {
       std::erase_if(latest, [&](const auto& entry) { return entry.first != job; });
       if (latest.empty()) {
-        err << "crashsweep status: no coordinator reports a job " << job << '\n';
+        err << "crashsweep status: no coordinator reports a job " << job << client.secret_hint()
+            << '\n';
         return kExitServiceUnavailable;
       }
     }
     if (latest.empty()) {
-      err << "crashsweep status: no coordinator reports any job on this DDS domain\n";
+      err << "crashsweep status: no coordinator reports any job on this DDS domain"
+          << client.secret_hint() << '\n';
       return kExitServiceUnavailable;
     }
     out << fmt::format("{:<28}{:<11}{:>8}{:>8}{:>8}{:>8}{:>8}{:>10}{:>9}\n", "job", "state", "done",
@@ -331,7 +333,7 @@ int cancel_job(const std::string& job, const ServiceOptions& options,
         milliseconds(options.timeout_s), interrupted);
     if (!cancelled) {
       err << "crashsweep cancel: the coordinator did not confirm cancelling " << job
-          << " (is it running, and not finished?)\n";
+          << client.secret_hint() << " (is it running, and not finished?)\n";
       return kExitServiceUnavailable;
     }
     out << "job " << job << " cancelled\n";
