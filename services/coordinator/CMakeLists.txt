@@ -1,5 +1,5 @@
 # the scheduler core: every decision of the coordinator, with no DDS and no SQL (unit-tested)
-add_library(crashsweep_scheduler STATIC src/scheduler.cpp)
+add_library(crashsweep_scheduler STATIC src/scheduler.cpp src/drop_log.cpp)
 target_include_directories(crashsweep_scheduler PUBLIC src)
 target_link_libraries(crashsweep_scheduler PUBLIC crashsweep_service crashsweep_store crashsweep_study
   PRIVATE spdlog::spdlog fmt::fmt)

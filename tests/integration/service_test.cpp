@@ -1269,11 +1269,15 @@ bool forge_while_running(const Rogue& rogue, const Pool& pool, const std::string
                          const service::PoolKey& key) {
   if (!wait_for([&] { return a_case_runs(pool.store, job); }, std::chrono::seconds(60)))
     return false;
+  // each case while it runs (every 0.2 s: a case takes longer): the job (by name, as on the
+  // wire), the attempt and the worker the coordinator waits for
+  auto next_forgery = Clock::now();
   return wait_for(
       [&] {
-        // each case while it runs: the job (by name, as on the wire), the attempt and the worker
-        // the coordinator waits for
-        for (std::uint32_t i = 0; i < cases; ++i) rogue.forge(job, i, worker_id(worker), key);
+        if (Clock::now() >= next_forgery) {
+          for (std::uint32_t i = 0; i < cases; ++i) rogue.forge(job, i, worker_id(worker), key);
+          next_forgery += std::chrono::milliseconds(200);
+        }
         return all_finished(rows_of(pool.store, job), cases);
       },
       std::chrono::seconds(120));

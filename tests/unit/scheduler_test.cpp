@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "drop_log.hpp"
 
 namespace crashsweep::coordinator {
 namespace {
@@ -330,6 +333,26 @@ TEST(Scheduler, TheNextDeadlineIsTheEarliestLeaseOrProgressDue) {
   const auto deadline = scheduler.next_deadline();
   ASSERT_TRUE(deadline);
   EXPECT_EQ(*deadline, kStart + 30s);
+}
+
+TEST(DropLog, SaysAKindAtOnceThenCountsItAtMostOncePerInterval) {
+  DropLog log(10s);
+  const Clock::time_point t0;
+  EXPECT_EQ(log.dropped("a CaseResult sample without a valid HMAC", t0),
+            std::optional<std::string>("dropped: a CaseResult sample without a valid HMAC"));
+  // a flood within the interval is counted, not said
+  for (int i = 1; i <= 400; ++i)
+    EXPECT_FALSE(log.dropped("a CaseResult sample without a valid HMAC", t0 + i * 20ms));
+  // another kind is said at once
+  EXPECT_TRUE(log.dropped("a JobSubmit sample without a valid HMAC", t0 + 1s));
+  EXPECT_EQ(
+      log.dropped("a CaseResult sample without a valid HMAC", t0 + 10s),
+      std::optional<std::string>("dropped 401 more: a CaseResult sample without a valid HMAC"));
+  EXPECT_FALSE(log.dropped("a CaseResult sample without a valid HMAC", t0 + 11s));
+  // past kMaxKinds new kinds share one
+  for (std::size_t i = 0; i < DropLog::kMaxKinds; ++i)
+    (void)log.dropped("worker " + std::to_string(i), t0 + 12s);
+  EXPECT_EQ(log.dropped("worker one too many", t0 + 12s), std::nullopt);
 }
 
 }  // namespace

@@ -111,7 +111,7 @@ void Coordinator::take_submissions() {
     } catch (const service::UnauthenticSample& error) {
       // not from the pool: never parsed, never answered (an answer would tell the sender a job
       // of that name exists)
-      spdlog::warn("dropped: {}", error.what());
+      drops_.dropped(error.what(), Clock::now());
     }
   });
   for (const auto& submission : submissions) {
@@ -167,7 +167,9 @@ void Coordinator::take_worker_status() {
       status = service::worker_from(sample, options_.key);
     } catch (const service::UnauthenticSample& error) {
       // a worker without the secret gets no cases: it is never seen
-      spdlog::warn("dropped: {} (worker id {})", error.what(), service::worker_key_from(sample));
+      drops_.dropped(
+          fmt::format("{} (worker id {})", error.what(), service::worker_key_from(sample)),
+          Clock::now());
       return;
     }
     if (scheduler_.worker_seen(status)) {
@@ -200,7 +202,7 @@ void Coordinator::take_results() {
       scheduler_.result(service::result_from(sample, options_.key));
     } catch (const service::UnauthenticSample& error) {
       // a forged result: never stored; the case's own worker still reports it
-      spdlog::warn("dropped: {}", error.what());
+      drops_.dropped(error.what(), Clock::now());
     } catch (const std::invalid_argument& error) {
       // another build's sample: never stored as some status of ours; the lease re-runs the case
       spdlog::error("a result that cannot be read was dropped: {}", error.what());
@@ -214,7 +216,7 @@ void Coordinator::take_controls() {
     try {
       controls.push_back(service::control_from(sample, options_.key));
     } catch (const service::UnauthenticSample& error) {
-      spdlog::warn("dropped: {}", error.what());
+      drops_.dropped(error.what(), Clock::now());
     }
   });
   for (const auto& control : controls) {

@@ -10,6 +10,7 @@
 #include <crashsweep/study/job_file.hpp>
 #include <crashsweep/transport/dds.hpp>
 
+#include "drop_log.hpp"
 #include "scheduler.hpp"
 
 namespace crashsweep::coordinator {
@@ -87,6 +88,7 @@ class Coordinator {
   std::vector<std::int64_t> held_cancels_;
   std::vector<service::Progress> held_endings_;
   std::optional<std::string> store_fault_;
+  DropLog drops_;  // samples without a valid tag, said without flooding the log
   Clock::time_point retry_at_{};
   Clock::duration backoff_{};
 };
