@@ -22,5 +22,5 @@ add_library(crashsweep_service STATIC ${model_source_hash} src/messages.cpp src/
 target_include_directories(crashsweep_service PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(crashsweep_service
   PUBLIC crashsweep_transport crashsweep_study CLI11::CLI11
-  PRIVATE crashsweep_sim crashsweep_planar OpenSSL::Crypto fmt::fmt spdlog::spdlog)
+  PRIVATE crashsweep_sim crashsweep_layout OpenSSL::Crypto fmt::fmt spdlog::spdlog)
 crashsweep_apply_warnings(crashsweep_service)

@@ -7,9 +7,8 @@
 
 #include <fmt/format.h>
 
-#include <crashsweep/planar/ride_model.hpp>
+#include <crashsweep/layout/install_layout.hpp>
 #include <crashsweep/service/model_version.hpp>
-#include <crashsweep/sim/contact_table.hpp>
 #include <crashsweep/study/fnv1a.hpp>
 
 #include "model_source_hash.hpp"
@@ -24,11 +23,7 @@ void add_directory(study::Fnv1a& hash, const std::filesystem::path& dir, const s
   for (std::filesystem::recursive_directory_iterator it(dir, error), end; !error && it != end;
        it.increment(error)) {
     if (!it->is_regular_file()) continue;
-    std::filesystem::path file = std::filesystem::relative(it->path(), dir);
-    // the ride model's folder sits inside the crash model's (share/crashsweep/model/planar): it
-    // is hashed once, as itself
-    if (label == "sim" && *file.begin() == "planar") continue;
-    files.push_back(std::move(file));
+    files.push_back(std::filesystem::relative(it->path(), dir));
   }
   if (error)
     throw std::runtime_error(
@@ -52,8 +47,8 @@ std::string model_version() { return model_version_with(kModelSourceHash); }
 
 std::string model_version_with(const std::string& source_hash) {
   study::Fnv1a hash;
-  add_directory(hash, sim::model_data_dir(), "sim");
-  add_directory(hash, planar::ride_data_dir(), "planar");
+  // one folder holds the whole model, the ride model's as planar/ (common/layout)
+  add_directory(hash, layout::model_data_dir(), "model");
   hash.add(fmt::format("sources\n{}\n", source_hash));
   return fmt::format("{:016x}", hash.value());
 }

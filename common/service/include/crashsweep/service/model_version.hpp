@@ -5,9 +5,9 @@
 namespace crashsweep::service {
 
 /// The version of the model a case runs on: 16 hex digits of a 64-bit FNV-1a hash over
-///  - the names and bytes of every model data file (the crash model's directory,
-///    sim::model_data_dir(), and the ride model's, planar::ride_data_dir()), in name order: the
-///    anthropometry, contact laws, vehicles, motorcycle, helmet and scene constants;
+///  - the names and bytes of every model data file under layout::model_data_dir() (the crash
+///    model's, the ride model's in planar/ inside it), in name order: the anthropometry, contact
+///    laws, vehicles, motorcycle, helmet and scene constants, the ride model;
 ///  - model_source_hash(): the build's hash of the sources of the libraries that compute a case
 ///    (runner, sim, planar, criteria, datafile).
 /// A changed contact law, constant or line of physics code changes it, and with it every case
