@@ -190,10 +190,18 @@ std::string content(const Control& value) {
   return Content("JobControl").add(value.job).add(std::uint64_t{crashsweep_CONTROL_CANCEL}).bytes();
 }
 
-// a value read from the wire, once its tag is checked
+// the tag a value is written with; in an open pool none, and no content built for it (a
+// result's JSON is tens of kB)
+template <typename Value>
+std::string tag_of(const Value& value, const PoolKey& key) {
+  return key.present() ? key.tag(content(value)) : std::string();
+}
+
+// a value read from the wire, once its tag is checked (in an open pool, as it came)
 template <typename Value>
 Value checked(Value value, const char* tag, const PoolKey& key, const char* topic) {
-  if (!key.accepts(content(value), tag != nullptr ? std::string_view(tag) : std::string_view()))
+  if (key.present() &&
+      !key.accepts(content(value), tag != nullptr ? std::string_view(tag) : std::string_view()))
     throw UnauthenticSample(
         fmt::format("a {} sample without a valid HMAC under the pool secret", topic));
   return value;
@@ -224,7 +232,7 @@ bool is_terminal(JobState state) {
 }
 
 void write(const transport::Writer& writer, const Submission& submission, const PoolKey& key) {
-  const std::string mac = key.tag(content(submission));
+  const std::string mac = tag_of(submission, key);
   crashsweep_JobSubmit sample{};
   sample.job_id = text(submission.id);
   sample.name = text(submission.name);
@@ -236,7 +244,7 @@ void write(const transport::Writer& writer, const Submission& submission, const 
 }
 
 void write(const transport::Writer& writer, const Progress& progress, const PoolKey& key) {
-  const std::string mac = key.tag(content(progress));
+  const std::string mac = tag_of(progress, key);
   crashsweep_JobStatus sample{};
   sample.job_id = text(progress.job);
   sample.name = text(progress.name);
@@ -255,7 +263,7 @@ void write(const transport::Writer& writer, const Progress& progress, const Pool
 }
 
 void write(const transport::Writer& writer, const WorkerInfo& worker, const PoolKey& key) {
-  const std::string mac = key.tag(content(worker));
+  const std::string mac = tag_of(worker, key);
   crashsweep_WorkerStatus sample{};
   sample.worker_id = text(worker.id);
   sample.host = text(worker.host);
@@ -269,7 +277,7 @@ void write(const transport::Writer& writer, const WorkerInfo& worker, const Pool
 }
 
 void write(const transport::Writer& writer, const Assignment& assignment, const PoolKey& key) {
-  const std::string mac = key.tag(content(assignment));
+  const std::string mac = tag_of(assignment, key);
   // the parameters' names and texts stay in `assignment` while the sample points at them
   std::vector<crashsweep_CaseParameter> parameters;
   parameters.reserve(assignment.parameters.size());
@@ -307,7 +315,7 @@ void write(const transport::Writer& writer, const Assignment& assignment, const 
 }
 
 void write(const transport::Writer& writer, const Result& result, const PoolKey& key) {
-  const std::string mac = key.tag(content(result));
+  const std::string mac = tag_of(result, key);
   // the metrics a case produced, by name (one that did not happen is not sent)
   std::vector<crashsweep_Metric> metrics;
   for (const auto& column : study::kMetricColumns) {
@@ -334,7 +342,7 @@ void write(const transport::Writer& writer, const Result& result, const PoolKey&
 }
 
 void write(const transport::Writer& writer, const Control& control, const PoolKey& key) {
-  const std::string mac = key.tag(content(control));
+  const std::string mac = tag_of(control, key);
   crashsweep_JobControl sample{};
   sample.job_id = text(control.job);
   sample.action = crashsweep_CONTROL_CANCEL;
