@@ -97,6 +97,13 @@ int report_end(const Progress& p, std::ostream& err) {
   return p.failed > 0 ? kExitCasesFailed : kExitOk;
 }
 
+// a client on the options' domain with their secret (throws std::invalid_argument for a bad
+// domain or secret file)
+ServiceClient client_of(const ServiceOptions& options) {
+  return ServiceClient(service::domain_or_environment(options.domain),
+                       service::pool_key_or_environment(options.secret_file.string()));
+}
+
 // a domain of its own for each `run`, so two runs on one machine do not share workers
 dds_domainid_t private_domain() { return static_cast<dds_domainid_t>(100 + getpid() % 130); }
 
@@ -273,8 +280,7 @@ int submit_job(const std::filesystem::path& job_file, bool wait, const ServiceOp
 int job_status(const std::string& job, bool watch, const ServiceOptions& options,
                const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err) {
   try {
-    ServiceClient client(service::domain_or_environment(options.domain),
-                         service::pool_key_or_environment(options.secret_file.string()));
+    ServiceClient client = client_of(options);
     std::map<std::string, Progress> latest;
     // late-joiner history arrives at once; a short wait collects every job's latest
     client.follow(
@@ -325,8 +331,7 @@ int job_status(const std::string& job, bool watch, const ServiceOptions& options
 int cancel_job(const std::string& job, const ServiceOptions& options,
                const std::atomic<bool>& interrupted, std::ostream& out, std::ostream& err) {
   try {
-    ServiceClient client(service::domain_or_environment(options.domain),
-                         service::pool_key_or_environment(options.secret_file.string()));
+    ServiceClient client = client_of(options);
     client.cancel(job, milliseconds(options.timeout_s));
     const bool cancelled = client.follow(
         [&](const Progress& p) { return p.name == job && p.state == JobState::kCancelled; },
