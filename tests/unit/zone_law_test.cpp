@@ -1,8 +1,11 @@
 // The vehicle front as zones: the zone law's loading, backing, unloading to a permanent set, a
 // zone file's refusals, and a mass stopped by a plateau in the penalty contacts against the
 // analytic stopping distance.
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -89,6 +92,49 @@ TEST(ZoneLaw, TwoSpringsInSeriesShareTheApproachAsTheirStiffnessesSay) {
   EXPECT_EQ(split_series_m(
                 0.0, [](double d) { return d; }, [](double d) { return d; }),
             0.0);
+}
+
+TEST(ZoneLaw, TheSeriesSplitFindsABisectionsRootInAFewCallsOnKinkedAndStiffeningLaws) {
+  // a kinked zone curve (with its backing) against a Hertzian impactor and against a foam that
+  // locks up: the split where both carry one force, against a bisection to the same 1e-12 m,
+  // in far fewer calls of the two laws than the bisection's forty
+  const ZoneLaw zone = bonnet_like();
+  const ZoneState fresh;
+  const auto zone_n = [&](double x) { return zone_force_at_n(zone, x, fresh); };
+  const std::vector<std::function<double(double)>> impactors{
+      [](double x) { return 5e6 * std::pow(x, 1.5); },
+      [](double x) {
+        const double u = std::min(x / 0.03, 0.99);
+        return 3e4 * (1.0 + std::pow(u, 8) / (1.0 - u));
+      }};
+  for (const auto& impactor : impactors) {
+    for (const double approach : {1e-4, 0.004, 0.02, 0.06, 0.15}) {
+      int calls = 0;
+      const auto counted_zone = [&](double x) {
+        ++calls;
+        return zone_n(x);
+      };
+      const double x = split_series_m(approach, counted_zone, impactor);
+      double low = 0.0;
+      double high = approach;
+      while (high - low > 1e-13) {
+        const double mid = 0.5 * (low + high);
+        (zone_n(mid) - impactor(approach - mid) > 0.0 ? high : low) = mid;
+      }
+      EXPECT_NEAR(x, 0.5 * (low + high), 2e-12) << approach;
+      EXPECT_GE(x, 0.0);
+      EXPECT_LE(x, approach);
+      EXPECT_LT(calls, 25) << approach;
+    }
+  }
+  // the ends: a first law stiffer from the start takes nothing, one that never matches the
+  // second takes everything
+  EXPECT_EQ(split_series_m(
+                0.01, [](double) { return 1.0; }, [](double) { return 0.0; }),
+            0.0);
+  EXPECT_EQ(split_series_m(
+                0.01, [](double) { return 0.0; }, [](double) { return 1.0; }),
+            0.01);
 }
 
 TEST(ZoneLaw, AVehicleFileWithAnUnusableZoneOrAPartWithoutOneIsRefused) {

@@ -9,12 +9,16 @@ BodySensors::BodySensors(const HumanBody& body, double sample_interval_s,
       neck_(body.body("neck")),
       thorax_(body.body("thorax")),
       head_sensor_(head_),
-      thorax_sensor_(thorax_) {
+      thorax_sensor_(thorax_),
+      neck_upper_(body.joint_index("neck_upper")),
+      neck_lower_(body.joint_index("neck_lower")) {
   for (const char* side : {"left", "right"}) {
-    const Segment& thigh = body.model().segment(std::string("upper_leg_") + side);
+    const std::string thigh_name = std::string("upper_leg_") + side;
+    const Segment& thigh = body.model().segment(thigh_name);
     const Eigen::Vector3d axis =
         (thigh.joints_m.at("knee") - thigh.joints_m.at("hip")).normalized();
-    femur_axes_.emplace_back(std::string("hip_") + side, axis);
+    femurs_.push_back(
+        Femur{body.joint_index(std::string("hip_") + side), body.body(thigh_name), axis});
   }
   const std::vector<std::string> names{
       "head_ax",       "head_ay",       "head_az",       "head_wx",       "head_wy",
@@ -36,11 +40,18 @@ void BodySensors::before_step() {
   thorax_sensor_.before();
 }
 
+void BodySensors::append(std::size_t channel_index, double value, std::size_t samples) {
+  auto& channel = channels_.channels[channel_index].values;
+  // one sample a step is the rule (a coarse step holds its reading for several)
+  if (samples == 1)
+    channel.push_back(value);
+  else
+    channel.insert(channel.end(), samples, value);
+}
+
 void BodySensors::record(std::size_t first, const Eigen::Vector3d& values, std::size_t samples) {
-  for (Eigen::Index i = 0; i < 3; ++i) {
-    auto& channel = channels_.channels[first + static_cast<std::size_t>(i)].values;
-    channel.insert(channel.end(), samples, values[i]);
-  }
+  for (Eigen::Index i = 0; i < 3; ++i)
+    append(first + static_cast<std::size_t>(i), values[i], samples);
 }
 
 void BodySensors::after_step(double step_s, std::size_t samples) {
@@ -53,19 +64,17 @@ void BodySensors::after_step(double step_s, std::size_t samples) {
   // the joint's force and passive moment on the upper body, turned into the load of the upper
   // body on the one below (tension and flexion positive), in the upper body's axes
   const Eigen::Matrix3d R_HW = rotation_of(head_).transpose();
-  record(12, -(R_HW * body_.joint_force_on_child_n("neck_upper")), samples);
-  record(15, -(R_HW * body_.joint_moment_on_child_nm("neck_upper")), samples);
+  record(12, -(R_HW * body_.joint_force_on_child_n(neck_upper_)), samples);
+  record(15, -(R_HW * body_.joint_moment_on_child_nm(neck_upper_)), samples);
   const Eigen::Matrix3d R_NW = rotation_of(neck_).transpose();
-  record(18, -(R_NW * body_.joint_force_on_child_n("neck_lower")), samples);
-  record(21, -(R_NW * body_.joint_moment_on_child_nm("neck_lower")), samples);
+  record(18, -(R_NW * body_.joint_force_on_child_n(neck_lower_)), samples);
+  record(21, -(R_NW * body_.joint_moment_on_child_nm(neck_lower_)), samples);
 
   // the pelvis pushing the femur toward the knee is compression
-  for (std::size_t side = 0; side < femur_axes_.size(); ++side) {
-    const auto& [joint, axis_local] = femur_axes_[side];
-    const dBodyID thigh = body_.body(side == 0 ? "upper_leg_left" : "upper_leg_right");
-    const Eigen::Vector3d axis_W = rotation_of(thigh) * axis_local;
-    auto& channel = channels_.channels[24 + side].values;
-    channel.insert(channel.end(), samples, body_.joint_force_on_child_n(joint).dot(axis_W));
+  for (std::size_t side = 0; side < femurs_.size(); ++side) {
+    const Femur& femur = femurs_[side];
+    const Eigen::Vector3d axis_W = rotation_of(femur.thigh) * femur.axis;
+    append(24 + side, body_.joint_force_on_child_n(femur.hip).dot(axis_W), samples);
   }
 }
 

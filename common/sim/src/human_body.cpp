@@ -185,8 +185,12 @@ const ContactShape* HumanBody::helmet_shape() const {
 }
 
 const HumanBody::BuiltJoint& HumanBody::built(const std::string& name) const {
-  for (const auto& joint : joints_) {
-    if (model_.joints()[joint.joint].name == name) return joint;
+  return joints_[joint_index(name)];
+}
+
+std::size_t HumanBody::joint_index(const std::string& name) const {
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    if (model_.joints()[joints_[j].joint].name == name) return j;
   }
   throw std::out_of_range("no body joint " + name);
 }
@@ -235,7 +239,7 @@ void HumanBody::apply_passive_moments() {
       // whatever the box of ranges allows (a shoulder in flexion and abduction); beyond the cone
       // only the swing's size is resisted: around the pole the direction of the swing turns
       // faster than the limb (by θ / sin θ), so moments about it would be magnified
-      const double swing = std::hypot(angles.x(), angles.y());
+      const double swing = std::sqrt(angles.x() * angles.x() + angles.y() * angles.y());
       if (swing > kSwingCone_rad) {
         const Eigen::Vector2d direction(angles.x() / swing, angles.y() / swing);
         const double rate = direction.dot(rates.head<2>());
@@ -286,6 +290,14 @@ Eigen::Vector3d HumanBody::joint_force_on_child_n(const std::string& name) const
 
 Eigen::Vector3d HumanBody::joint_moment_on_child_nm(const std::string& name) const {
   return built(name).moment_on_child_nm;
+}
+
+Eigen::Vector3d HumanBody::joint_force_on_child_n(std::size_t joint) const {
+  return vector_of(joints_.at(joint).feedback.f2);
+}
+
+const Eigen::Vector3d& HumanBody::joint_moment_on_child_nm(std::size_t joint) const {
+  return joints_.at(joint).moment_on_child_nm;
 }
 
 void HumanBody::set_velocity(const Eigen::Vector3d& velocity_mps) {

@@ -17,15 +17,25 @@ constexpr double kStopDampingRamp_rad = 2.0 * std::numbers::pi / 180.0;
 Eigen::Vector3d swing_twist_angles(const Eigen::Matrix3d& R_PC) {
   // swing: the rotation about an axis in the x-y plane taking z onto the child's z axis
   const Eigen::Vector3d d = R_PC.col(2);
-  const double sin_swing = std::hypot(d.x(), d.y());
+  // (every step, for every ball joint: sqrt rather than hypot, which guards against an
+  // overflow a unit vector cannot have and costs several times as much)
+  const double sin_swing = std::sqrt(d.x() * d.x() + d.y() * d.y());
   const double swing = std::atan2(sin_swing, d.z());
   // θ/sinθ → 1 as the swing vanishes
   const double scale = sin_swing > 1e-12 ? swing / sin_swing : 1.0;
   const Eigen::Vector3d swing_vector(-d.y() * scale, d.x() * scale, 0.0);
-  const double swing_angle = swing_vector.norm();
+  // the swing's rotation without trigonometry: the shortest arc from z to d, by Rodrigues'
+  // formula with sin and cos of the swing read off d itself, R = I + [v]x + [v]x² / (1 + c),
+  // v = z × d = (-d_y, d_x, 0), c = d_z; within a hair of 180° the formula loses its digits
+  // and the swing is turned about its own axis as the angles above give it
   Eigen::Matrix3d R_swing = Eigen::Matrix3d::Identity();
-  if (swing_angle > 0.0) {
-    R_swing = Eigen::AngleAxisd(swing_angle, swing_vector / swing_angle).toRotationMatrix();
+  if (1.0 + d.z() > 1e-6) {
+    const Eigen::Vector3d v(-d.y(), d.x(), 0.0);
+    Eigen::Matrix3d cross;
+    cross << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+    R_swing += cross + cross * cross / (1.0 + d.z());
+  } else if (const double angle = swing_vector.norm(); angle > 0.0) {
+    R_swing = Eigen::AngleAxisd(angle, swing_vector / angle).toRotationMatrix();
   }
   // twist: what is left, a rotation about z
   const Eigen::Matrix3d R_twist = R_swing.transpose() * R_PC;

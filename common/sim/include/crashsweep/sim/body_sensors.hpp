@@ -34,6 +34,7 @@ class BodySensors {
   [[nodiscard]] std::size_t samples() const;
 
  private:
+  void append(std::size_t channel_index, double value, std::size_t samples);
   void record(std::size_t first, const Eigen::Vector3d& values, std::size_t samples);
 
   const HumanBody& body_;
@@ -42,7 +43,14 @@ class BodySensors {
   dBodyID thorax_;
   ComSensor head_sensor_;
   ComSensor thorax_sensor_;
-  std::vector<std::pair<std::string, Eigen::Vector3d>> femur_axes_;  ///< hip joint, hip→knee
+  std::size_t neck_upper_ = 0;  ///< joint indices (HumanBody::joint_index)
+  std::size_t neck_lower_ = 0;
+  struct Femur {
+    std::size_t hip = 0;  ///< joint index
+    dBodyID thigh = nullptr;
+    Eigen::Vector3d axis;  ///< hip→knee, thigh axes
+  };
+  std::vector<Femur> femurs_;
   criteria::ChannelSet channels_;
 };
 

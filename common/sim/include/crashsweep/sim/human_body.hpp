@@ -90,6 +90,13 @@ class HumanBody {
   [[nodiscard]] Eigen::Vector3d joint_force_on_child_n(const std::string& name) const;
   /// The passive moment applied to the child in the last step, in world axes, N m.
   [[nodiscard]] Eigen::Vector3d joint_moment_on_child_nm(const std::string& name) const;
+  /// The index of joint `name` for the two readings below (a sensor read every step looks its
+  /// joints up once). Throws std::out_of_range for an unknown joint.
+  [[nodiscard]] std::size_t joint_index(const std::string& name) const;
+  /// joint_force_on_child_n() of the joint at `joint_index(name)`, N (world axes).
+  [[nodiscard]] Eigen::Vector3d joint_force_on_child_n(std::size_t joint) const;
+  /// joint_moment_on_child_nm() of the joint at `joint_index(name)`, N m (world axes).
+  [[nodiscard]] const Eigen::Vector3d& joint_moment_on_child_nm(std::size_t joint) const;
 
   /// Gives every segment the same linear velocity (m/s, world) and no spin.
   void set_velocity(const Eigen::Vector3d& velocity_mps);

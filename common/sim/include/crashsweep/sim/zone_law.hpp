@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -49,18 +51,86 @@ double zone_force_at_n(const ZoneLaw& zone, double deflection_m, const ZoneState
 double zone_force_n(const ZoneLaw& zone, double deflection_m, ZoneState& state);
 
 /// The deflection x in [0, approach] at which two contacts in series carry one force,
-/// first(x) = second(approach - x), for forces that never fall with their own deflection
-/// (bisection to 1e-12 m). 0 for no approach.
+/// first(x) = second(approach - x), for forces that never fall with their own deflection:
+/// Brent's method (inverse quadratic interpolation and secant steps inside a bracket that
+/// always holds the root, bisection when they stall; Brent 1973, "Algorithms for Minimization
+/// without Derivatives", ch. 4) to within 1e-12 m. 0 for no approach. A penalty contact solves
+/// this every step for a helmet's liner against its wearer's head, and again for that stack
+/// against a vehicle zone (one solve inside the other), so the function calls count: about ten
+/// where a bisection to the same tolerance took forty.
 template <typename First, typename Second>
 double split_series_m(double approach_m, const First& first, const Second& second) {
   if (!(approach_m > 0.0)) return 0.0;
-  double low = 0.0;
-  double high = approach_m;
-  for (int i = 0; i < 60 && high - low > 1e-12; ++i) {
-    const double mid = 0.5 * (low + high);
-    (first(mid) - second(approach_m - mid) > 0.0 ? high : low) = mid;
+  constexpr double kTolerance_m = 1e-12;
+  constexpr double kEpsilon = 2.220446049250313e-16;
+  // g rises with x: below 0 the first gives less than the second, above 0 more
+  const auto g = [&](double x) { return first(x) - second(approach_m - x); };
+  double a = 0.0;
+  double b = approach_m;
+  double ga = g(a);
+  double gb = g(b);
+  if (!(ga < 0.0)) return a;  // the first is at least as stiff from the start
+  if (!(gb > 0.0)) return b;  // the second never gives less than the first
+  double c = a;
+  double gc = ga;
+  double step = b - a;
+  double previous_step = step;
+  for (int i = 0; i < 200; ++i) {
+    // c is the far end of the bracket [b, c]; b the best estimate
+    if ((gb > 0.0) == (gc > 0.0)) {
+      c = a;
+      gc = ga;
+      step = b - a;
+      previous_step = step;
+    }
+    if (std::abs(gc) < std::abs(gb)) {
+      a = b;
+      b = c;
+      c = a;
+      ga = gb;
+      gb = gc;
+      gc = ga;
+    }
+    const double tolerance = 2.0 * kEpsilon * std::abs(b) + 0.5 * kTolerance_m;
+    const double half = 0.5 * (c - b);
+    if (std::abs(half) <= tolerance || gb == 0.0) return b;
+    if (std::abs(previous_step) >= tolerance && std::abs(ga) > std::abs(gb)) {
+      // interpolate: the secant through a and b, or the inverse quadratic through a, b, c
+      const double s = gb / ga;
+      double p = 0.0;
+      double q = 0.0;
+      if (a == c) {
+        p = 2.0 * half * s;
+        q = 1.0 - s;
+      } else {
+        const double qa = ga / gc;
+        const double r = gb / gc;
+        p = s * (2.0 * half * qa * (qa - r) - (b - a) * (r - 1.0));
+        q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
+      }
+      if (p > 0.0)
+        q = -q;
+      else
+        p = -p;
+      // take it only inside the bracket and if it shrinks faster than bisection would
+      if (2.0 * p <
+          std::min(3.0 * half * q - std::abs(tolerance * q), std::abs(previous_step * q))) {
+        previous_step = step;
+        step = p / q;
+      } else {
+        step = half;
+        previous_step = step;
+      }
+    } else {
+      step = half;
+      previous_step = step;
+    }
+    a = b;
+    ga = gb;
+    b += std::abs(step) > tolerance ? step : (half > 0.0 ? tolerance : -tolerance);
+    gb = g(b);
   }
-  return 0.5 * (low + high);
+  return b;
 }
 
 }  // namespace crashsweep::sim
