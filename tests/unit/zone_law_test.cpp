@@ -2,6 +2,7 @@
 // zone file's refusals, and a mass stopped by a plateau in the penalty contacts against the
 // analytic stopping distance.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -228,6 +229,77 @@ TEST(ZoneLaw, AHeadformOnAPlateauStopsInTheDistanceItsEnergyOverTheForceGives) {
   EXPECT_NEAR(result.max_penetration_m, stopping_m + skull_m, 0.02 * stopping_m);
   // the plateau's force on the mass, with the 1 g the road's gravity adds
   EXPECT_NEAR(result.head->peak_g, plateau_n / (adult.mass_kg * kGravity_mps2), 2.0);
+}
+
+// a ball thrown along a kinematic "vehicle" of three blocks in a row, bouncing off each; `grouped`:
+// its three pairs registered one after another (culled together while the ball is clear of all
+// three), else with a pair on another body between each (nothing to cull together)
+struct GroupedRun {
+  std::vector<ContactEvent> log;
+  std::array<double, 3> position{};
+  std::array<double, 3> velocity{};
+};
+
+GroupedRun run_ball_along_blocks(bool grouped) {
+  const ContactTable& laws = contact_laws_file();
+  OdeWorld ode;
+  dBodyID ball = dBodyCreate(ode.world());
+  dMass mass;
+  dMassSetSphereTotal(&mass, 4.5, 0.08);
+  dBodySetMass(ball, &mass);
+  dBodySetPosition(ball, -0.5, 0.0, 0.6);
+  dBodySetLinearVel(ball, 3.0, 0.0, 0.0);
+  const dGeomID sphere = dCreateSphere(ode.space(), 0.08);
+  dGeomSetBody(sphere, ball);
+  dBodyID vehicle = dBodyCreate(ode.world());
+  dBodySetKinematic(vehicle);
+  dBodyID post = dBodyCreate(ode.world());
+  dBodySetKinematic(post);
+  dBodySetPosition(post, 5.0, 5.0, 0.0);
+  PenaltyContacts penalty(laws);
+  const std::size_t head = penalty.add_shape({sphere, ball, "head", "ball", 0.04});
+  std::vector<std::size_t> blocks;
+  for (int i = 0; i < 3; ++i) {
+    const dGeomID box = dCreateBox(ode.space(), 0.3, 0.6, 0.2);
+    dGeomSetBody(box, vehicle);
+    dGeomSetOffsetPosition(box, 0.4 * i, 0.0, 0.3 - 0.1 * i);
+    blocks.push_back(penalty.add_shape({box, vehicle, "rigid", "block", 0.1}));
+  }
+  const dGeomID far = dCreateBox(ode.space(), 0.1, 0.1, 0.1);
+  dGeomSetBody(far, post);
+  const std::size_t elsewhere = penalty.add_shape({far, post, "rigid", "post", 0.05});
+  for (const std::size_t block : blocks) {
+    penalty.add_pair(head, block);
+    if (!grouped) penalty.add_pair(head, elsewhere);
+  }
+  for (int step = 0; step < 6000; ++step) {
+    penalty.apply(1e-4 * step, 1e-4);
+    ode.step(1e-4);
+  }
+  GroupedRun run;
+  run.log = penalty.log();
+  for (std::size_t k = 0; k < 3; ++k) {
+    run.position[k] = dBodyGetPosition(ball)[k];
+    run.velocity[k] = dBodyGetLinearVel(ball)[k];
+  }
+  return run;
+}
+
+TEST(PenaltyContacts, PairsCulledTogetherGiveWhatPairsCulledOneByOneGive) {
+  const GroupedRun grouped = run_ball_along_blocks(true);
+  const GroupedRun single = run_ball_along_blocks(false);
+  // it touched, and every touch opened and closed the same, to the bit
+  ASSERT_GE(grouped.log.size(), 2U);
+  ASSERT_EQ(grouped.log.size(), single.log.size());
+  for (std::size_t e = 0; e < grouped.log.size(); ++e) {
+    EXPECT_EQ(grouped.log[e].b, single.log[e].b);
+    EXPECT_EQ(grouped.log[e].start_s, single.log[e].start_s);
+    EXPECT_EQ(grouped.log[e].end_s, single.log[e].end_s);
+    EXPECT_GT(grouped.log[e].end_s, grouped.log[e].start_s);
+    EXPECT_EQ(grouped.log[e].peak_force_n, single.log[e].peak_force_n);
+  }
+  EXPECT_EQ(grouped.position, single.position);
+  EXPECT_EQ(grouped.velocity, single.velocity);
 }
 
 TEST(PenaltyContacts, APairThatStartsInsideEachOtherPushesOnlyOnceClear) {

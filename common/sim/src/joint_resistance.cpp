@@ -12,9 +12,9 @@ namespace {
 // the stop damping comes in over this much travel past the limit
 constexpr double kStopDampingRamp_rad = 2.0 * std::numbers::pi / 180.0;
 
-}  // namespace
-
-Eigen::Vector3d swing_twist_angles(const Eigen::Matrix3d& R_PC) {
+// the swing-twist angles of R_PC, and the swing's size θ = atan2(|(d_x, d_y)|, d_z) on the way
+// (the kinematics need it again: one atan2 fewer per ball joint and step)
+Eigen::Vector3d angles_and_swing(const Eigen::Matrix3d& R_PC, double& swing_rad) {
   // swing: the rotation about an axis in the x-y plane taking z onto the child's z axis
   const Eigen::Vector3d d = R_PC.col(2);
   // (every step, for every ball joint: sqrt rather than hypot, which guards against an
@@ -40,12 +40,21 @@ Eigen::Vector3d swing_twist_angles(const Eigen::Matrix3d& R_PC) {
   // twist: what is left, a rotation about z
   const Eigen::Matrix3d R_twist = R_swing.transpose() * R_PC;
   const double twist = std::atan2(R_twist(1, 0), R_twist(0, 0));
+  swing_rad = swing;
   return {swing_vector.x(), swing_vector.y(), twist};
+}
+
+}  // namespace
+
+Eigen::Vector3d swing_twist_angles(const Eigen::Matrix3d& R_PC) {
+  double swing_rad = 0.0;
+  return angles_and_swing(R_PC, swing_rad);
 }
 
 SwingTwistKinematics swing_twist_kinematics(const Eigen::Matrix3d& R_PC) {
   SwingTwistKinematics kinematics;
-  kinematics.angles = swing_twist_angles(R_PC);
+  double swing_rad = 0.0;
+  kinematics.angles = angles_and_swing(R_PC, swing_rad);
   const Eigen::Vector3d d = R_PC.col(2);
   kinematics.axis = d;
   // σ = k(d) (-d_y, d_x) with k = θ / s, s = |(d_x, d_y)|, θ = atan2(s, d_z)
@@ -55,7 +64,8 @@ SwingTwistKinematics swing_twist_kinematics(const Eigen::Matrix3d& R_PC) {
   Eigen::Vector3d grad_k = Eigen::Vector3d::Zero();
   double k = 1.0;
   if (s > 1e-9) {
-    const double theta = std::atan2(s, d.z());
+    // the same θ as the angles' (the same s: the same sum of squares, rooted)
+    const double theta = swing_rad;
     k = theta / s;
     // ∂θ/∂d = (d_z d_x / (s r²), d_z d_y / (s r²), -s / r²)
     const Eigen::Vector3d grad_theta(d.z() * d.x() / (s * r2), d.z() * d.y() / (s * r2), -s / r2);

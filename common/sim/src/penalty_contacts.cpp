@@ -123,6 +123,50 @@ void PenaltyContacts::add_pair(std::size_t a, std::size_t b, PairRole role, Pair
                           : mass_b == 0.0 ? mass_a
                                           : mass_a * mass_b / (mass_a + mass_b);
   pairs_.push_back(pair);
+  groups_built_ = false;
+}
+
+void PenaltyContacts::build_groups() {
+  groups_.clear();
+  clusters_.clear();
+  for (Pair& pair : pairs_) {
+    pair.group = kNoGroup;
+    pair.group_start = false;
+  }
+  // a run of pairs of one shape against shapes on one other body (a body segment against the
+  // vehicle's parts, a motorcycle part against them), three or more
+  for (std::size_t start = 0; start < pairs_.size();) {
+    const Pair& first = pairs_[start];
+    const dBodyID other = shapes_[first.b].body;
+    std::size_t end = start + 1;
+    if (!first.plane && other != nullptr) {
+      while (end < pairs_.size() && pairs_[end].a == first.a && !pairs_[end].plane &&
+             shapes_[pairs_[end].b].body == other)
+        ++end;
+    }
+    if (end - start < 3) {
+      start = end;
+      continue;
+    }
+    // the other body's cluster: every shape of it a group meets
+    std::size_t cluster = clusters_.size();
+    for (std::size_t c = 0; c < clusters_.size(); ++c) {
+      if (clusters_[c].body == other) cluster = c;
+    }
+    if (cluster == clusters_.size()) clusters_.push_back(Cluster{other, {}, {}});
+    Group group{start, end, cluster, 0};
+    for (std::size_t p = start; p < end; ++p) {
+      Pair& pair = pairs_[p];
+      pair.group = groups_.size();
+      std::vector<std::size_t>& shapes = clusters_[cluster].shapes;
+      if (std::find(shapes.begin(), shapes.end(), pair.b) == shapes.end()) shapes.push_back(pair.b);
+      if (!pair.armed || pair.open_event >= 0) ++group.unsettled;
+    }
+    pairs_[start].group_start = true;
+    groups_.push_back(group);
+    start = end;
+  }
+  groups_built_ = true;
 }
 
 double PenaltyContacts::normal_force_on_n(std::size_t index) const {
@@ -135,7 +179,29 @@ void PenaltyContacts::apply(double time_s, double step_s) {
   std::fill(normal_force_n_.begin(), normal_force_n_.end(), 0.0);
   excess_ = PenetrationExcess{};
   std::array<dContactGeom, kMaxContactsPerPair> contacts{};
-  for (Pair& pair : pairs_) {
+  if (!groups_built_) build_groups();
+  // a group's pairs are skipped at once while its shape is clear of everything on the other
+  // body and none of them has a touch to close or waits to be clear: for them the loop below
+  // would find nothing and change nothing
+  for (Cluster& cluster : clusters_) {
+    cluster.box = bounds_[cluster.shapes.front()];
+    for (const std::size_t shape : cluster.shapes) {
+      const auto& box = bounds_[shape];
+      for (std::size_t axis = 0; axis < 3; ++axis) {
+        cluster.box[2 * axis] = std::min(cluster.box[2 * axis], box[2 * axis]);
+        cluster.box[2 * axis + 1] = std::max(cluster.box[2 * axis + 1], box[2 * axis + 1]);
+      }
+    }
+  }
+  for (std::size_t index = 0; index < pairs_.size(); ++index) {
+    Pair& pair = pairs_[index];
+    if (pair.group_start) {
+      const Group& group = groups_[pair.group];
+      if (group.unsettled == 0 && boxes_apart(bounds_[pair.a], clusters_[group.cluster].box)) {
+        index = group.end - 1;
+        continue;
+      }
+    }
     const ContactShape& a = shapes_[pair.a];
     const ContactShape& b = shapes_[pair.b];
     // boxes apart: no contact (ODE's narrow phase does not check)
@@ -145,6 +211,7 @@ void PenaltyContacts::apply(double time_s, double step_s) {
     // a pair that started overlapping pushes once it has been clear
     if (!pair.armed) {
       pair.armed = found == 0;
+      if (pair.armed && pair.group != kNoGroup) --groups_[pair.group].unsettled;
       continue;
     }
     double pair_force_n = 0.0;
@@ -259,6 +326,7 @@ void PenaltyContacts::apply(double time_s, double step_s) {
     if (touching && pair.open_event < 0) {
       pair.open_event = static_cast<std::ptrdiff_t>(log_.size());
       log_.push_back(ContactEvent{a.name, b.name, time_s, -1.0, 0.0});
+      if (pair.group != kNoGroup) ++groups_[pair.group].unsettled;
     }
     if (pair.open_event >= 0) {
       ContactEvent& event = log_[static_cast<std::size_t>(pair.open_event)];
@@ -266,6 +334,7 @@ void PenaltyContacts::apply(double time_s, double step_s) {
       if (!touching) {
         event.end_s = time_s;
         pair.open_event = -1;
+        if (pair.group != kNoGroup) --groups_[pair.group].unsettled;
       }
     }
   }
@@ -315,6 +384,13 @@ double PenaltyContacts::crush_force(Pair& pair, double depth_m, double step_s) {
 
 void PenaltyContacts::refresh_bounds() {
   for (std::size_t i = 0; i < shapes_.size(); ++i) dGeomGetAABB(shapes_[i].geom, bounds_[i].data());
+}
+
+bool PenaltyContacts::boxes_apart(const std::array<double, 6>& a, const std::array<double, 6>& b) {
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    if (a[2 * axis] > b[2 * axis + 1] || b[2 * axis] > a[2 * axis + 1]) return true;
+  }
+  return false;
 }
 
 bool PenaltyContacts::bounds_apart(const Pair& pair, double margin_m) const {

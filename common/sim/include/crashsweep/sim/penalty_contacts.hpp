@@ -136,6 +136,7 @@ class PenaltyContacts {
   [[nodiscard]] double normal_force_on_n(std::size_t index) const;
 
  private:
+  static constexpr std::size_t kNoGroup = static_cast<std::size_t>(-1);
   struct Pair {
     std::size_t a = 0;
     std::size_t b = 0;
@@ -149,9 +150,27 @@ class PenaltyContacts {
     bool armed = true;               ///< pushes (false until clear for PairStart::kOnceClear)
     std::ptrdiff_t zone = -1;        ///< b's zone in zones_ (add_zones), or -1
     ZoneState zone_state;            ///< its deepest deflection in this pair
+    std::size_t group = kNoGroup;    ///< its group in groups_, or kNoGroup
+    bool group_start = false;        ///< the first pair of its group
+  };
+  // consecutive pairs of one shape against shapes on one other body, culled together against
+  // that body's cluster box
+  struct Group {
+    std::size_t first = 0;
+    std::size_t end = 0;
+    std::size_t cluster = 0;  ///< into clusters_
+    int unsettled = 0;        ///< its pairs touching now or not yet armed
+  };
+  struct Cluster {
+    dBodyID body = nullptr;
+    std::vector<std::size_t> shapes;  ///< the body's shapes some group meets
+    std::array<double, 6> box{};      ///< their union, as of the last apply()
   };
 
   [[nodiscard]] bool bounds_apart(const Pair& pair, double margin_m) const;
+  [[nodiscard]] static bool boxes_apart(const std::array<double, 6>& a,
+                                        const std::array<double, 6>& b);
+  void build_groups();
   // the normal force of a liner or zone pair at its deepest point's depth, updating its states
   double crush_force(Pair& pair, double depth_m, double step_s);
 
@@ -162,6 +181,9 @@ class PenaltyContacts {
   std::vector<std::pair<ZoneLaw, std::vector<std::string>>> zones_;  ///< and who meets them
   std::vector<ContactShape> shapes_;
   std::vector<Pair> pairs_;
+  std::vector<Group> groups_;
+  std::vector<Cluster> clusters_;
+  bool groups_built_ = false;
   std::vector<ContactEvent> log_;
   std::vector<double> normal_force_n_;
   std::vector<std::array<double, 6>> bounds_;  ///< min x, max x, min y, max y, min z, max z
