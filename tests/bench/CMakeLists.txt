@@ -37,3 +37,10 @@ add_executable(crashsweep_crash_profile crash_profile.cpp)
 target_link_libraries(crashsweep_crash_profile PRIVATE crashsweep_sim fmt::fmt)
 add_test(NAME bench.crash_profile_smoke COMMAND crashsweep_crash_profile --quick)
 set_tests_properties(bench.crash_profile_smoke PROPERTIES LABELS bench)
+
+# the side-by-side benchmark against a previous build: here the build against itself, one case
+# (the script runs; its ratios are figures, never asserted on)
+add_test(NAME bench.crash_against_smoke
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/crash_against.py --quick
+                 --previous $<TARGET_FILE:crashsweep> --binary $<TARGET_FILE:crashsweep>)
+set_tests_properties(bench.crash_against_smoke PROPERTIES LABELS bench)

@@ -9,10 +9,12 @@ several per cent between minutes, which is why the two builds alternate case by 
 ratios are quoted).
 
     python3 tests/bench/crash_against.py --previous REV [--rounds 3] [--binary PATH] [--ensemble]
+                                         [--quick]
 
 REV is a commit: it is checked out into a worktree under build/previous/ and built there (the
 crashsweep program alone, RelWithDebInfo as build/release, through ccache when it is installed);
 a path to a crashsweep binary is taken as it is. --binary is this build's (build/release/bin/).
+--quick (the suite's smoke test) runs the first case once on each build.
 --ensemble also runs jobs/floor-impact-ensemble.toml (the nine pairs, 30 perturbed runs each)
 on both builds through `crashsweep run` and sets each pair's median floor HIC15 and peak g of this
 build against a 95 % bootstrap interval of the previous build's median (2000 resamples, a fixed
@@ -145,6 +147,7 @@ def main():
     parser.add_argument("--previous", required=True, help="a commit, or a crashsweep binary")
     parser.add_argument("--binary", default=os.path.join(ROOT, "build/release/bin/crashsweep"))
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--quick", action="store_true", help="the first case, once")
     parser.add_argument("--ensemble", action="store_true",
                         help="also the floor ensemble's medians against bootstrap intervals")
     args = parser.parse_args()
@@ -152,11 +155,13 @@ def main():
         raise SystemExit("crash_against.py: --rounds must be 1 or more")
     previous = build_previous(args.previous)
     current = os.path.abspath(args.binary)
+    pairs = PAIRS[:1] if args.quick else PAIRS
+    rounds = 1 if args.quick else args.rounds
 
-    cpu = {"previous": {pair: [] for pair in PAIRS}, "this": {pair: [] for pair in PAIRS}}
+    cpu = {"previous": {pair: [] for pair in pairs}, "this": {pair: [] for pair in pairs}}
     results = {"previous": {}, "this": {}}
-    for round_index in range(args.rounds):
-        for pair in PAIRS:
+    for round_index in range(rounds):
+        for pair in pairs:
             # the two builds alternate case by case (and which goes first, round by round), so
             # a drift of the machine's speed falls on both
             order = [("previous", previous), ("this", current)]
@@ -169,12 +174,12 @@ def main():
 
     print(f"| PTW-van km/h | previous CPU s | this CPU s | this / previous |")
     print("|---|---:|---:|---:|")
-    median = {name: {pair: statistics.median(cpu[name][pair]) for pair in PAIRS} for name in cpu}
-    for pair in PAIRS:
+    median = {name: {pair: statistics.median(cpu[name][pair]) for pair in pairs} for name in cpu}
+    for pair in pairs:
         before, now = median["previous"][pair], median["this"][pair]
         print(f"| {pair[0]}-{pair[1]} | {before:.3f} | {now:.3f} | {now / before:.2f} |")
     per_case = {name: statistics.median(median[name].values()) for name in median}
-    rate = {name: len(PAIRS) / sum(median[name].values()) for name in median}
+    rate = {name: len(pairs) / sum(median[name].values()) for name in median}
     print(f"\nmedian CPU per case: previous {per_case['previous']:.3f} s, this "
           f"{per_case['this']:.3f} s, ratio {per_case['this'] / per_case['previous']:.2f}")
     print(f"cases per second (one core): previous {rate['previous']:.2f}, this "
@@ -183,7 +188,7 @@ def main():
     print("\n| PTW-van km/h | metric | previous | this | moved |")
     print("|---|---|---:|---:|---:|")
     worst = 0.0
-    for pair in PAIRS:
+    for pair in pairs:
         before = results["previous"][pair].get("main_impact") or {}
         now = results["this"][pair].get("main_impact") or {}
         for metric in MAIN_METRICS:
