@@ -12,8 +12,9 @@ ratios are quoted).
                                          [--quick]
 
 REV is a commit: it is checked out into a worktree under build/previous/ and built there (the
-crashsweep program alone, RelWithDebInfo as build/release, through ccache when it is installed);
-a path to a crashsweep binary is taken as it is. --binary is this build's (build/release/bin/).
+crashsweep program alone, RelWithDebInfo as build/release, through ccache when it is installed;
+`git worktree remove build/previous/<sha>` removes it); a path to a crashsweep binary is taken as
+it is. --binary is this build's (build/release/bin/).
 --quick (the suite's smoke test) runs the first case once on each build.
 --ensemble also runs jobs/floor-impact-ensemble.toml (the nine pairs, 30 perturbed runs each)
 on both builds through `crashsweep run` and sets each pair's median floor HIC15 and peak g of this
