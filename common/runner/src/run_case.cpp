@@ -12,8 +12,8 @@
 #include <crashsweep/runner/iso_mme_export.hpp>
 #include <crashsweep/runner/result_json.hpp>
 #include <crashsweep/runner/run_case.hpp>
-#include <crashsweep/runner/thread_cpu.hpp>
 #include <crashsweep/sim/ode_world.hpp>
+#include <crashsweep/sim/thread_cpu.hpp>
 
 namespace crashsweep::runner {
 namespace {
@@ -333,7 +333,7 @@ bool is_drop(const std::string& scenario) {
 CaseRun run_case(const Models& models, const std::string& scenario,
                  const study::CaseParameters& parameters, const RunOptions& options) {
   CaseRun run;
-  const double cpu_start = thread_cpu_s();
+  const double cpu_start = sim::thread_cpu_s();
   try {
     run_scenario(models, scenario, parameters, options, run);
   } catch (const std::invalid_argument& error) {
@@ -347,7 +347,7 @@ CaseRun run_case(const Models& models, const std::string& scenario,
     // a model that cannot be built, a file that cannot be read: the case fails, the caller goes on
     run = refused(scenario, CaseStatus::kFailed, error.what());
   }
-  run.outcome.cpu_s = thread_cpu_s() - cpu_start;
+  run.outcome.cpu_s = sim::thread_cpu_s() - cpu_start;
   if (run.result.contains("simulated_s")) run.result["cpu_s"] = run.outcome.cpu_s;
   run.outcome.result_json = run.result.dump();
   return run;

@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -16,6 +15,7 @@
 #include <crashsweep/sim/crash_case.hpp>
 #include <crashsweep/sim/human_body.hpp>
 #include <crashsweep/sim/ode_world.hpp>
+#include <crashsweep/sim/thread_cpu.hpp>
 #include <crashsweep/sim/vehicle_model.hpp>
 
 #include "crash_report.hpp"
@@ -845,12 +845,6 @@ CrashResult run_crash(const CrashCase& crash, const BodyModel& body, const Conta
       throw std::invalid_argument("a pose recording's interval must be positive");
   }
   return scene.run(recording, step_times);
-}
-
-double thread_cpu_s() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 }  // namespace crashsweep::sim

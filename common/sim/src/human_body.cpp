@@ -285,11 +285,11 @@ Eigen::Vector3d HumanBody::joint_angles_rad(const std::string& name) const {
 }
 
 Eigen::Vector3d HumanBody::joint_force_on_child_n(const std::string& name) const {
-  return vector_of(built(name).feedback.f2);
+  return joint_force_on_child_n(joint_index(name));
 }
 
 Eigen::Vector3d HumanBody::joint_moment_on_child_nm(const std::string& name) const {
-  return built(name).moment_on_child_nm;
+  return joint_moment_on_child_nm(joint_index(name));
 }
 
 Eigen::Vector3d HumanBody::joint_force_on_child_n(std::size_t joint) const {

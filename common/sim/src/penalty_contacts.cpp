@@ -154,7 +154,7 @@ void PenaltyContacts::build_groups() {
       if (clusters_[c].body == other) cluster = c;
     }
     if (cluster == clusters_.size()) clusters_.push_back(Cluster{other, {}, {}});
-    Group group{start, end, cluster, 0};
+    Group group{end, cluster, 0};
     for (std::size_t p = start; p < end; ++p) {
       Pair& pair = pairs_[p];
       pair.group = groups_.size();
@@ -197,7 +197,7 @@ void PenaltyContacts::apply(double time_s, double step_s) {
     Pair& pair = pairs_[index];
     if (pair.group_start) {
       const Group& group = groups_[pair.group];
-      if (group.unsettled == 0 && boxes_apart(bounds_[pair.a], clusters_[group.cluster].box)) {
+      if (group.unsettled == 0 && boxes_apart(bounds_[pair.a], clusters_[group.cluster].box, 0.0)) {
         index = group.end - 1;
         continue;
       }
@@ -386,9 +386,11 @@ void PenaltyContacts::refresh_bounds() {
   for (std::size_t i = 0; i < shapes_.size(); ++i) dGeomGetAABB(shapes_[i].geom, bounds_[i].data());
 }
 
-bool PenaltyContacts::boxes_apart(const std::array<double, 6>& a, const std::array<double, 6>& b) {
+bool PenaltyContacts::boxes_apart(const std::array<double, 6>& a, const std::array<double, 6>& b,
+                                  double margin_m) {
   for (std::size_t axis = 0; axis < 3; ++axis) {
-    if (a[2 * axis] > b[2 * axis + 1] || b[2 * axis] > a[2 * axis + 1]) return true;
+    if (a[2 * axis] > b[2 * axis + 1] + margin_m || b[2 * axis] > a[2 * axis + 1] + margin_m)
+      return true;
   }
   return false;
 }
@@ -401,12 +403,7 @@ bool PenaltyContacts::bounds_apart(const Pair& pair, double margin_m) const {
     dGeomPlaneGetParams(shapes_[pair.b].geom, plane);
     return a[4] - plane[3] > margin_m;
   }
-  const auto& b = bounds_[pair.b];
-  for (std::size_t axis = 0; axis < 3; ++axis) {
-    if (a[2 * axis] > b[2 * axis + 1] + margin_m || b[2 * axis] > a[2 * axis + 1] + margin_m)
-      return true;
-  }
-  return false;
+  return boxes_apart(a, bounds_[pair.b], margin_m);
 }
 
 bool PenaltyContacts::impact_near(double margin_m, double speed_mps) const {

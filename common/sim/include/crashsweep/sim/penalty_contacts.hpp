@@ -156,8 +156,7 @@ class PenaltyContacts {
   // consecutive pairs of one shape against shapes on one other body, culled together against
   // that body's cluster box
   struct Group {
-    std::size_t first = 0;
-    std::size_t end = 0;
+    std::size_t end = 0;      ///< past its last pair (its first is the pair marked group_start)
     std::size_t cluster = 0;  ///< into clusters_
     int unsettled = 0;        ///< its pairs touching now or not yet armed
   };
@@ -168,8 +167,10 @@ class PenaltyContacts {
   };
 
   [[nodiscard]] bool bounds_apart(const Pair& pair, double margin_m) const;
+  /// Whether two boxes (min x, max x, min y, max y, min z, max z) are more than `margin_m` apart
+  /// along some axis.
   [[nodiscard]] static bool boxes_apart(const std::array<double, 6>& a,
-                                        const std::array<double, 6>& b);
+                                        const std::array<double, 6>& b, double margin_m);
   void build_groups();
   // the normal force of a liner or zone pair at its deepest point's depth, updating its states
   double crush_force(Pair& pair, double depth_m, double step_s);

@@ -10,7 +10,8 @@ namespace crashsweep::sim {
 /// (forces, contacts, the ODE step, the sensors) by the steady clock: on an otherwise idle core
 /// that is its CPU time, and it is read in 30 ns where the thread's CPU clock takes 1.3 us (a
 /// system call on the CI machine's kvm-clock), which would add a tenth to every step. Taking the
-/// times only reads clocks: the run is the same bit for bit with or without them.
+/// times only reads clocks: the run is the same bit for bit with or without them. (The CPU times
+/// are sim::thread_cpu_s(), thread_cpu.hpp.)
 struct StepTimes {
   double setup_cpu_s = 0.0;
   std::vector<double> step_end_s;   ///< simulated time at the end of each step, s
@@ -18,8 +19,5 @@ struct StepTimes {
   std::vector<bool> step_fine;      ///< whether it was a fine step
   double report_cpu_s = 0.0;
 };
-
-/// The calling thread's CPU time, s (CLOCK_THREAD_CPUTIME_ID).
-double thread_cpu_s();
 
 }  // namespace crashsweep::sim
