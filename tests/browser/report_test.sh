@@ -9,7 +9,8 @@ source_dir=$2
 out=$3
 domain=$4
 check="$source_dir/tests/browser/report_browser_check.py"
-fail() { echo "report_test: $*" >&2; exit 1; }
+test_name=report_test
+source "$(dirname "$0")/../support/shell_checks.sh"
 
 rm -rf "$out"
 mkdir -p "$out"

@@ -8,11 +8,11 @@ set -euo pipefail
 binary=$1
 out=$2
 domain=$3
-fail() { echo "full_disk_test: $*" >&2; exit 1; }
+test_name=full_disk_test
+source "$(dirname "$0")/../support/shell_checks.sh"
 
-[ "$(id -u)" -eq 0 ] || fail "needs root to mount a tmpfs in a private mount namespace (CI runs as root)"
-command -v unshare > /dev/null || fail "unshare (util-linux) is not installed"
-command -v sqlite3 > /dev/null || fail "sqlite3 is not installed"
+require_root "to mount a tmpfs in a private mount namespace"
+require_tools unshare:util-linux sqlite3
 rm -rf "$out"
 mkdir -p "$out/disk"
 # 24 drops of about 0.3 s of CPU each (300000 steps of a microsecond): a job of several seconds

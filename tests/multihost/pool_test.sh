@@ -13,11 +13,11 @@ bin=$1
 source_dir=$2
 out=$3
 domain=$4
-fail() { echo "multihost: $*" >&2; exit 1; }
+test_name=multihost
+source "$(dirname "$0")/../support/shell_checks.sh"
 
-[ "$(id -u)" -eq 0 ] || fail "needs root to create network namespaces (CI runs as root)"
-command -v ip > /dev/null || fail "ip (iproute2) is not installed"
-command -v sqlite3 > /dev/null || fail "sqlite3 is not installed"
+require_root "to create network namespaces"
+require_tools ip:iproute2 sqlite3
 rm -rf "$out"
 mkdir -p "$out"
 

@@ -10,12 +10,11 @@ set -euo pipefail
 source_dir=$(cd "$1" && pwd)
 build_dir=$(cd "$2" && pwd)
 domain=$3
-fail() { echo "package_test: $*" >&2; exit 1; }
+test_name=package_test
+source "$(dirname "$0")/../support/shell_checks.sh"
 
-[ "$(id -u)" -eq 0 ] || fail "needs root to hide the trees in a private mount namespace (CI runs as root)"
-for tool in cpack dpkg-deb dpkg-shlibdeps unshare systemd-analyze; do
-  command -v "$tool" > /dev/null || fail "$tool is not installed"
-done
+require_root "to hide the trees in a private mount namespace"
+require_tools cpack dpkg-deb dpkg-shlibdeps unshare systemd-analyze
 # outside both trees, so that hiding them leaves it in view
 scratch=$(mktemp -d /tmp/crashsweep-package.XXXXXX)
 trap 'rm -rf "$scratch"' EXIT

@@ -11,12 +11,12 @@ bin=$1
 source_dir=$2
 out=$3
 domain=$4
-fail() { echo "slurm: $*" >&2; exit 1; }
+test_name=slurm
+source "$(dirname "$0")/../support/shell_checks.sh"
 
-[ "$(id -u)" -eq 0 ] || fail "needs root to run slurmd and a network namespace (CI runs as root)"
-for tool in munged slurmctld slurmd sbatch squeue scancel unshare sqlite3; do
-  command -v "$tool" > /dev/null || fail "$tool is not installed (deploy/install-deps.sh installs slurm-wlm)"
-done
+require_root "to run slurmd and a network namespace"
+require_tools munged:slurm-wlm slurmctld:slurm-wlm slurmd:slurm-wlm sbatch:slurm-wlm \
+  squeue:slurm-wlm scancel:slurm-wlm unshare:util-linux sqlite3
 rm -rf "$out"
 mkdir -p "$out/state" "$out/spool" "$out/munge"
 out=$(cd "$out" && pwd)
