@@ -7,5 +7,5 @@ add_library(crashsweep_planar STATIC
 target_include_directories(crashsweep_planar PUBLIC include)
 target_link_libraries(crashsweep_planar
   PUBLIC Eigen3::Eigen crashsweep_datafile
-  PRIVATE crashsweep_layout SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense fmt::fmt)
+  PRIVATE crashsweep_interrupt crashsweep_layout SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense fmt::fmt)
 crashsweep_apply_warnings(crashsweep_planar)

@@ -8,7 +8,7 @@ add_library(crashsweep_runner STATIC
   src/iso_mme_export.cpp)
 target_include_directories(crashsweep_runner PUBLIC include)
 target_link_libraries(crashsweep_runner
-  PUBLIC crashsweep_study crashsweep_sim crashsweep_planar crashsweep_criteria crashsweep_channels
+  PUBLIC crashsweep_interrupt crashsweep_study crashsweep_sim crashsweep_planar crashsweep_criteria crashsweep_channels
     nlohmann_json::nlohmann_json
   PRIVATE crashsweep_datafile fmt::fmt)
 crashsweep_apply_warnings(crashsweep_runner)

@@ -25,5 +25,5 @@ add_library(crashsweep_sim STATIC
 target_include_directories(crashsweep_sim PUBLIC include)
 target_link_libraries(crashsweep_sim
   PUBLIC crashsweep_criteria crashsweep_datafile PkgConfig::ODE Eigen3::Eigen
-  PRIVATE crashsweep_layout fmt::fmt tomlplusplus::tomlplusplus)
+  PRIVATE crashsweep_interrupt crashsweep_layout fmt::fmt tomlplusplus::tomlplusplus)
 crashsweep_apply_warnings(crashsweep_sim)

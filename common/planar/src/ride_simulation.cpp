@@ -10,6 +10,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <crashsweep/interrupt/case_interrupt.hpp>
 #include <crashsweep/planar/planar_system.hpp>
 #include <crashsweep/planar/ride_simulation.hpp>
 
@@ -137,6 +138,8 @@ RideResult run_ride(const RideModel& model, const Manoeuvre& manoeuvre,
       const double output = static_cast<double>(next_output) * settings.output_interval_s;
       const double target = std::min(output, boundary);
       if (target <= t) break;
+      // a time limit or a stop from outside, between outputs (never inside CVODE's callbacks)
+      interrupt::check();
       const int flag = CVode(memory, target, y.get(), &t, CV_NORMAL);
       if (flag < 0) {
         result.status = "failed";

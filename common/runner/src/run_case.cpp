@@ -335,7 +335,12 @@ CaseRun run_case(const Models& models, const std::string& scenario,
   CaseRun run;
   const double cpu_start = sim::thread_cpu_s();
   try {
+    // the step loops check the case's control while it runs
+    const interrupt::Scope scope(options.control);
     run_scenario(models, scenario, parameters, options, run);
+  } catch (const interrupt::CaseInterrupted& error) {
+    // past its time limit, or stopped on request: the case fails, its worker goes on
+    run = refused(scenario, CaseStatus::kFailed, error.what());
   } catch (const std::invalid_argument& error) {
     run = refused(scenario, CaseStatus::kInvalid, error.what());
   } catch (const std::bad_variant_access& error) {

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <crashsweep/interrupt/case_interrupt.hpp>
 #include <crashsweep/sim/body_fall.hpp>
 #include <crashsweep/sim/body_sensors.hpp>
 #include <crashsweep/sim/com_sensor.hpp>
@@ -93,6 +94,8 @@ BodyFallResult run_body_fall(const BodyFallCase& fall, const BodyModel& model,
       result.initial_energy_j + kEnergyGrowthAllowance_j + 0.01 * std::abs(result.initial_energy_j);
 
   for (std::size_t n = 0; n < steps; ++n) {
+    // a time limit or a stop from outside, every 64 steps
+    if (n % 64 == 0) interrupt::check();
     const double time_s = static_cast<double>(n) * fall.step_s;
     sensors.before_step();
     body.apply_passive_moments();

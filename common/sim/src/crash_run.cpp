@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include <crashsweep/interrupt/case_interrupt.hpp>
 #include <crashsweep/sim/body_energy.hpp>
 #include <crashsweep/sim/body_fall.hpp>
 #include <crashsweep/sim/body_sensors.hpp>
@@ -654,6 +655,8 @@ CrashResult CrashScene::run(PoseRecording* recording, StepTimes* step_times) {
   }
 
   while (sample < total_samples) {
+    // a time limit or a stop from outside (throws interrupt::CaseInterrupted)
+    interrupt::check();
     const auto step_start = step_times != nullptr ? std::chrono::steady_clock::now()
                                                   : std::chrono::steady_clock::time_point{};
     const double time_s = static_cast<double>(sample) * fine_s;

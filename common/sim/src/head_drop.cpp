@@ -10,6 +10,7 @@
 #include <crashsweep/criteria/cfc_filter.hpp>
 #include <crashsweep/criteria/head.hpp>
 #include <crashsweep/criteria/resultant.hpp>
+#include <crashsweep/interrupt/case_interrupt.hpp>
 #include <crashsweep/sim/com_sensor.hpp>
 #include <crashsweep/sim/crushable_liner.hpp>
 #include <crashsweep/sim/head_drop.hpp>
@@ -174,6 +175,8 @@ HeadDropResult run_head_drop(const HeadDropCase& drop, const ContactTable& conta
   bool rebound_taken = false;
   std::size_t done = 0;
   for (std::size_t n = 0; n < steps; ++n) {
+    // a time limit or a stop from outside, every 64 steps of a microsecond or so
+    if (n % 64 == 0) interrupt::check();
     const double time_s = static_cast<double>(n) * drop.step_s;
     sensor.before();
 

@@ -9,6 +9,7 @@
 #include <crashsweep/criteria/cfc_filter.hpp>
 #include <crashsweep/criteria/head.hpp>
 #include <crashsweep/criteria/resultant.hpp>
+#include <crashsweep/interrupt/case_interrupt.hpp>
 #include <crashsweep/sim/com_sensor.hpp>
 #include <crashsweep/sim/headform_impact.hpp>
 #include <crashsweep/sim/model_files.hpp>
@@ -234,6 +235,8 @@ HeadformImpactResult run_headform_impact(const HeadformImpactCase& test,
   ComSensor sensor(headform);
   std::size_t done = 0;
   for (std::size_t n = 0; n < steps; ++n) {
+    // a time limit or a stop from outside, every 64 steps
+    if (n % 64 == 0) interrupt::check();
     const double time_s = static_cast<double>(n) * test.step_s;
     sensor.before();
     penalty.apply(time_s, test.step_s);

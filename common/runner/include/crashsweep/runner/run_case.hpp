@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include <crashsweep/interrupt/case_interrupt.hpp>
 #include <crashsweep/planar/manoeuvre.hpp>
 #include <crashsweep/planar/ride_simulation.hpp>
 #include <crashsweep/runner/models.hpp>
@@ -32,6 +33,10 @@ struct RunOptions {
   bool keep_history = false;
   /// Crashes with keep_history: the replay's frame interval, s.
   double replay_interval_s = 0.004;
+  /// How the case may be stopped from outside (a time limit, a stop another thread asks for);
+  /// none: it runs to its end. A stopped case comes back kFailed with the reason as its message
+  /// ("ran past 2 s"); control->stop_reason() tells a requested stop from the limit.
+  const interrupt::CaseControl* control = nullptr;
 };
 
 /// A drop's or headform test's head channels and criteria (RunOptions::keep_history).
@@ -69,7 +74,8 @@ struct CaseRun {
 /// on the calling thread, on a fresh ODE world or CVODE integrator of its own, with `parameters`
 /// as study::complete_parameters gives them (every default filled in). Never throws: a case
 /// whose parameters or model files are wrong comes back kInvalid, one that cannot run kFailed,
-/// one whose physics blows up kDiverged, each with the reason in its message.
+/// one whose physics blows up kDiverged, one stopped through options.control kFailed, each with
+/// the reason in its message.
 CaseRun run_case(const Models& models, const std::string& scenario,
                  const study::CaseParameters& parameters, const RunOptions& options = {});
 
