@@ -18,7 +18,8 @@ add_custom_command(OUTPUT ${model_source_hash}
   VERBATIM)
 
 add_library(crashsweep_service STATIC ${model_source_hash} src/messages.cpp src/model_version.cpp src/domain.cpp src/host.cpp
-  src/dds_config.cpp src/known_names.cpp src/service_main.cpp src/stop_request.cpp src/pool_key.cpp)
+  src/dds_config.cpp src/known_names.cpp src/service_main.cpp src/stop_request.cpp src/pool_key.cpp
+  src/replay_guard.cpp)
 target_include_directories(crashsweep_service PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(crashsweep_service
   PUBLIC crashsweep_transport crashsweep_study CLI11::CLI11

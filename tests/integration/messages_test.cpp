@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -42,15 +43,25 @@ struct Loop {
         waitset(participant) {
     waitset.attach(reader, 1);
   }
+  // `from` on a sample under `key`: a *_from of messages.hpp (without a replay guard), or a
+  // test's own conversion
+  template <typename From>
+  static auto convert(From from, const void* sample, const PoolKey& key) {
+    if constexpr (std::is_invocable_v<From, const void*, const PoolKey&, ReplayGuard*>)
+      return from(sample, key, nullptr);
+    else
+      return from(sample, key);
+  }
   // the first valid sample, converted by `from` (checked under `key`), or nothing within 5 s
   template <typename From>
-  auto next(From from, const PoolKey& key = {}) -> std::optional<decltype(from(nullptr, key))> {
-    std::optional<decltype(from(nullptr, key))> value;
+  auto next(From from, const PoolKey& key = {})
+      -> std::optional<decltype(convert(from, nullptr, key))> {
+    std::optional<decltype(convert(from, nullptr, key))> value;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     while (!value && std::chrono::steady_clock::now() < deadline) {
       (void)waitset.wait(DDS_MSECS(500));
       reader.take([&](const void* sample) {
-        if (!value) value = from(sample, key);
+        if (!value) value = convert(from, sample, key);
       });
     }
     return value;
@@ -188,7 +199,7 @@ TEST(Messages, AWorkerThatLeavesIsSeenGoneWithItsKey) {
     transport::Participant worker_participant(test_domain());
     transport::Topic topic(worker_participant, Channel::kWorkerStatus);
     transport::Writer writer(worker_participant, topic);
-    write(writer, WorkerInfo{"host:7", "host", 7, 2, 2, 0, "abc"});
+    write(writer, WorkerInfo{"host:7", "host", 7, 2, 2, 0, "abc", {}, {}});
     const auto seen = loop.next(worker_from);
     ASSERT_TRUE(seen);
     EXPECT_EQ(seen->slots, 2U);
@@ -213,7 +224,7 @@ std::optional<bool> taken(Loop& loop, From from, const PoolKey& key) {
   return loop.next(
       [from](const void* sample, const PoolKey& with) {
         try {
-          (void)from(sample, with);
+          (void)Loop::convert(from, sample, with);
           return true;
         } catch (const UnauthenticSample&) {
           return false;
@@ -246,9 +257,10 @@ TEST(Messages, WithASecretEachTopicTakesOnlyWhatItsTagCovers) {
   EXPECT_EQ(taken(control, control_from, pool), std::optional<bool>(true));
 
   Loop worker(Channel::kWorkerStatus);
-  write(worker.writer, WorkerInfo{"host:7", "host", 7, 2, 2, 0, "abc"}, stranger);
+  write(worker.writer, WorkerInfo{"host:7", "host", 7, 2, 2, 0, "abc", {}, {}}, stranger);
   EXPECT_EQ(taken(worker, worker_from, pool), std::optional<bool>(false));
-  write(worker.writer, WorkerInfo{"host:7", "host", 7, 2, 1, 0, "abc"}, pool);
+  write(worker.writer, WorkerInfo{"host:7", "host", 7, 2, 1, 0, "abc", {{"j", 3, 2, true}}, {}},
+        pool);
   EXPECT_EQ(taken(worker, worker_from, pool), std::optional<bool>(true));
 
   Loop status(Channel::kJobStatus);
@@ -284,11 +296,19 @@ TEST(Messages, ATagCoversEveryFieldOfAResult) {
   sent.outcome.metrics.hic15_main = 1329.5;
   sent.outcome.result_json = "{}";
   write(loop.writer, sent, pool);
-  // the tag as it travelled
-  const auto tag = loop.next([](const void* sample, const PoolKey&) {
-    return std::string(static_cast<const crashsweep_CaseResult*>(sample)->mac);
+  // the tag and the stamp as they travelled
+  struct Travelled {
+    std::string mac;
+    std::string origin;
+    std::uint64_t sequence = 0;
+    std::int64_t sent_ns = 0;
+  };
+  const auto travelled = loop.next([](const void* sample, const PoolKey&) {
+    const auto& s = *static_cast<const crashsweep_CaseResult*>(sample);
+    return Travelled{s.mac, s.origin, s.sequence_number, s.sent_ns};
   });
-  ASSERT_TRUE(tag);
+  ASSERT_TRUE(travelled);
+  const std::string* tag = &travelled->mac;
   EXPECT_EQ(tag->size(), 64U);
 
   // the same sample, by hand, takes that tag; each field changed alone does not
@@ -305,7 +325,21 @@ TEST(Messages, ATagCoversEveryFieldOfAResult) {
   sample.metrics._length = 1;
   sample.metrics._maximum = 1;
   sample.mac = const_cast<char*>(tag->c_str());
+  sample.origin = const_cast<char*>(travelled->origin.c_str());
+  sample.sequence_number = travelled->sequence;
+  sample.sent_ns = travelled->sent_ns;
   EXPECT_NO_THROW((void)result_from(&sample, pool));
+  // the stamp is covered too: another place in the writer's count, or another writer
+  sample.sequence_number = travelled->sequence + 1;
+  EXPECT_THROW((void)result_from(&sample, pool), UnauthenticSample);
+  sample.sequence_number = travelled->sequence;
+  sample.sent_ns = travelled->sent_ns + 1;
+  EXPECT_THROW((void)result_from(&sample, pool), UnauthenticSample);
+  sample.sent_ns = travelled->sent_ns;
+  // a reader's guard takes it once; the same sample again is a replay
+  ReplayGuard guard;
+  EXPECT_NO_THROW((void)result_from(&sample, pool, &guard));
+  EXPECT_THROW((void)result_from(&sample, pool, &guard), UnauthenticSample);
   metric.value = 1329.6;  // a forged criterion
   EXPECT_THROW((void)result_from(&sample, pool), UnauthenticSample);
   metric.value = 1329.5;

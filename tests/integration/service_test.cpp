@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <crashsweep.h>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -548,7 +550,77 @@ TEST(Service, WorkerKilledMidCaseLosesNoCase) {
   // bounded (a wall time on a loaded machine is no correctness test)
   const std::string log = testing::read_text(pool.log);
   EXPECT_NE(log.find("worker " + victim_id + " lost liveliness"), std::string::npos) << log;
-  EXPECT_EQ(log.find("lease expired"), std::string::npos) << log;
+  EXPECT_EQ(log.find("no word from its worker"), std::string::npos) << log;
+}
+
+using Workers = std::vector<std::unique_ptr<ServiceProcess>>;
+
+// every worker that takes case `poison` of `job` is killed while it runs it (its start in the
+// worker's log: a case handed out may still wait behind another), as a case that crashes its
+// worker would do; after each kill, once the coordinator has seen the loss (the case re-queued,
+// or failed), `after_kill` runs (a fresh worker joins; a coordinator may be restarted). Returns
+// how many were killed, at most `rounds`; a failure to see a step is a test failure.
+int kill_poison_takers(const Pool& pool, const std::string& job, std::int64_t poison,
+                       Workers& workers, int rounds, const std::function<void()>& after_kill) {
+  int killed = 0;
+  std::set<std::string> dead;  // the store names a dead taker until the case goes out again
+  for (int round = 0; round < rounds; ++round) {
+    std::optional<std::string> taker;
+    std::int64_t attempt = 0;
+    EXPECT_TRUE(wait_for(
+        [&] {
+          const store::CaseRow row = row_of(pool.store, job, poison);
+          if (row.status == "running" && !dead.contains(row.worker)) {
+            taker = row.worker;
+            attempt = row.attempt;
+          }
+          return taker.has_value() || (row.status != "pending" && row.status != "running");
+        },
+        std::chrono::seconds(60)))
+        << testing::read_text(pool.log);
+    if (!taker) break;  // the case has ended
+    const std::string started =
+        fmt::format("worker {}: {} case {} (attempt {}) started", *taker, job, poison, attempt);
+    if (!wait_for([&] { return testing::read_text(pool.log).find(started) != std::string::npos; },
+                  std::chrono::seconds(60))) {
+      ADD_FAILURE() << started << "\n" << testing::read_text(pool.log);
+      break;
+    }
+    const auto victim = std::find_if(workers.begin(), workers.end(), [&](const auto& w) {
+      return w->alive() && worker_id(*w) == *taker;
+    });
+    if (victim == workers.end()) {
+      ADD_FAILURE() << "no worker of ours is " << *taker;
+      break;
+    }
+    (*victim)->kill_now();
+    dead.insert(*taker);
+    ++killed;
+    const std::string requeued =
+        fmt::format("job {} case {} (attempt {} on {}) re-queued", job, poison, attempt, *taker);
+    EXPECT_TRUE(wait_for(
+        [&] {
+          return testing::read_text(pool.log).find(requeued) != std::string::npos ||
+                 row_of(pool.store, job, poison).status == "failed";
+        },
+        std::chrono::seconds(60)))
+        << testing::read_text(pool.log);
+    after_kill();
+  }
+  return killed;
+}
+
+// the poison case's tests' ending: that case failed with `message`, the others ok
+void expect_only_poison_failed(const std::vector<store::CaseRow>& rows, std::int64_t poison,
+                               const std::string& message) {
+  for (const auto& row : rows) {
+    if (row.case_index == poison) {
+      EXPECT_EQ(row.status, "failed");
+      EXPECT_EQ(row.message, message);
+    } else {
+      EXPECT_EQ(row.status, "ok") << row.case_index;
+    }
+  }
 }
 
 TEST(Service, APoisonCaseFailsAfterItsThirdLostWorkerAndThePoolSurvives) {
@@ -560,67 +632,20 @@ TEST(Service, APoisonCaseFailsAfterItsThirdLostWorkerAndThePoolSurvives) {
   std::vector<std::string> coordinator_arguments = pool.coordinator();
   coordinator_arguments.insert(coordinator_arguments.end(), {"--max-attempts", "3"});
   ServiceProcess coordinator(coordinator_arguments, pool.log);
-  std::vector<std::unique_ptr<ServiceProcess>> workers;
+  Workers workers;
   workers.push_back(std::make_unique<ServiceProcess>(pool.worker(), pool.log));
   workers.push_back(std::make_unique<ServiceProcess>(pool.worker(), pool.log));
   ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
-
-  // every worker that takes the poison case is killed while it runs it (its start in the
-  // worker's log: a case handed out may still wait behind another), and a fresh one joins, as a
-  // case that crashes its worker would do
-  int killed = 0;
-  for (int round = 0; round < 5; ++round) {
-    std::optional<std::string> taker;
-    std::int64_t attempt = 0;
-    ASSERT_TRUE(wait_for(
-        [&] {
-          const store::CaseRow row = row_of(pool.store, "poison", poison);
-          if (row.status == "running") {
-            taker = row.worker;
-            attempt = row.attempt;
-          }
-          return taker.has_value() || (row.status != "pending" && row.status != "running");
-        },
-        std::chrono::seconds(60)))
-        << testing::read_text(pool.log);
-    if (!taker) break;  // the case has ended
-    const std::string started =
-        fmt::format("worker {}: poison case {} (attempt {}) started", *taker, poison, attempt);
-    ASSERT_TRUE(
-        wait_for([&] { return testing::read_text(pool.log).find(started) != std::string::npos; },
-                 std::chrono::seconds(60)))
-        << started << "\n"
-        << testing::read_text(pool.log);
-    const auto victim = std::find_if(workers.begin(), workers.end(), [&](const auto& w) {
-      return w->alive() && worker_id(*w) == *taker;
-    });
-    ASSERT_NE(victim, workers.end()) << "no worker of ours is " << *taker;
-    (*victim)->kill_now();
-    ++killed;
+  const int killed = kill_poison_takers(pool, "poison", poison, workers, 5, [&] {
     workers.push_back(std::make_unique<ServiceProcess>(pool.worker(), pool.log));
-    // the loss is seen (the case leaves its worker) before the next round looks again
-    ASSERT_TRUE(wait_for(
-        [&] {
-          return row_of(pool.store, "poison", poison).worker != *taker ||
-                 row_of(pool.store, "poison", poison).status == "failed";
-        },
-        std::chrono::seconds(60)))
-        << testing::read_text(pool.log);
-  }
+  });
   ASSERT_TRUE(wait_for([&] { return all_finished(rows_of(pool.store, "poison"), cases); },
                        std::chrono::seconds(120)))
       << testing::read_text(pool.log);
   const auto rows = rows_of(pool.store, "poison");
   EXPECT_EQ(killed, 3);
-  const store::CaseRow& poisoned = rows[static_cast<std::size_t>(poison)];
-  EXPECT_EQ(poisoned.status, "failed");
-  EXPECT_EQ(poisoned.message, "lost 3 workers while running this case");
-  EXPECT_EQ(poisoned.attempt, 3);
-  for (std::int64_t i = 0; i < cases; ++i) {
-    if (i != poison) {
-      EXPECT_EQ(rows[static_cast<std::size_t>(i)].status, "ok") << i;
-    }
-  }
+  expect_only_poison_failed(rows, poison, "lost 3 workers while running this case");
+  EXPECT_EQ(rows[static_cast<std::size_t>(poison)].attempt, 3);
   const std::string log = testing::read_text(pool.log);
   EXPECT_NE(log.find("job poison completed"), std::string::npos) << log;
   report("poison case", tally(rows, cases), std::nullopt);
@@ -661,7 +686,8 @@ TEST(Service, WorkerFrozenPastItsLivelinessIsReplacedAndItsLateResultIgnored) {
   const double handover_s = std::chrono::duration<double>(Clock::now() - frozen_at).count();
   ASSERT_FALSE(all_finished(rows_of(pool.store, "freeze"), cases))
       << "the job ended before the thaw: no late result can be tested";
-  // thawed, it finishes the case it had and reports it: too late, the attempt is superseded
+  // thawed, it names the attempt it still runs: superseded, it is told to stop it there, so the
+  // two attempts do not both burn a slot (should it finish first, its result is ignored)
   frozen.signal(SIGCONT);
   ASSERT_TRUE(wait_for([&] { return all_finished(rows_of(pool.store, "freeze"), cases); },
                        std::chrono::seconds(120)))
@@ -684,13 +710,18 @@ TEST(Service, WorkerFrozenPastItsLivelinessIsReplacedAndItsLateResultIgnored) {
       },
       std::chrono::seconds(30)))
       << log;
-  // the thawed worker's result arrived and was set aside, counted
-  EXPECT_GE(ignored_results(log, "freeze").value_or(0), 1) << log;
-  EXPECT_NE(log.find("late result of attempt 1 from " + worker_id(frozen) + " ignored"),
+  const std::string stopped = fmt::format("worker {}: freeze case {} (attempt 1) stopped after",
+                                          worker_id(frozen), *frozen_case);
+  const std::string late = "late result of attempt 1 from " + worker_id(frozen) + " ignored";
+  // the thawed worker's attempt was stopped there, or, done before the word came, set aside
+  EXPECT_TRUE(log.find(stopped) != std::string::npos || log.find(late) != std::string::npos) << log;
+  EXPECT_NE(log.find(fmt::format("freeze case {} (attempt 1) on {}: told to stop (it was handed "
+                                 "out again)",
+                                 *frozen_case, worker_id(frozen))),
             std::string::npos)
       << log;
   EXPECT_NE(log.find("worker " + worker_id(frozen) + " lost liveliness"), std::string::npos) << log;
-  EXPECT_EQ(log.find("lease expired"), std::string::npos) << log;
+  EXPECT_EQ(log.find("no word from its worker"), std::string::npos) << log;
 }
 
 TEST(Service, ACaseOutlivingItsLeaseIsAssignedAgain) {
@@ -726,7 +757,7 @@ TEST(Service, ACaseOutlivingItsLeaseIsAssignedAgain) {
   EXPECT_GE(t.reassigned, 1U);
   // the lease took the cases, not a loss of liveliness (the freeze is shorter than that)
   const std::string log = testing::read_text(pool.log);
-  EXPECT_NE(log.find("lease expired"), std::string::npos) << log;
+  EXPECT_NE(log.find("no word from its worker for 0.3 s"), std::string::npos) << log;
   EXPECT_EQ(log.find("worker " + worker_id(stuck) + " lost liveliness"), std::string::npos) << log;
 }
 
@@ -1380,6 +1411,290 @@ TEST(Service, AWorkerWithoutThePoolSecretGetsNoCases) {
             std::string::npos)
       << log;
   EXPECT_NE(log.find(fmt::format("(worker id {})", worker_id(impostor))), std::string::npos) << log;
+}
+
+// how often `needle` occurs in `text`
+std::size_t count_of(const std::string& text, const std::string& needle) {
+  std::size_t count = 0;
+  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
+    ++count;
+  return count;
+}
+
+// how many of a worker log's lines say a case of `job` started
+std::size_t starts_of(const std::string& log, const std::string& job) {
+  std::size_t count = 0;
+  std::istringstream lines(log);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find(": " + job + " case ") != std::string::npos && line.ends_with(") started"))
+      ++count;
+  }
+  return count;
+}
+
+// a job of cases of about 0.6 s against a lease of 0.3 s: the worker's statuses keep every
+// lease alive, so each case runs once, at its first attempt, and the job completes
+TEST(Service, ACaseSlowerThanItsLeaseRunsOnceAtItsFirstAttempt) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 30);
+  const int cases = 4;
+  const auto job = dir.write("slow.toml", slow_job("slow", cases));
+  ServiceProcess coordinator(pool.coordinator("0.3"), pool.log);
+  ServiceProcess worker(pool.worker("2"), pool.log);
+  std::vector<std::string> submit = pool.submit(job);
+  submit.insert(submit.end(), {"--wait", "--timeout-s", "300"});
+  const auto waited = run_process(submit, dir.path());
+  ASSERT_EQ(waited.exit_code, 0) << waited.out << waited.err << testing::read_text(pool.log);
+  const auto rows = rows_of(pool.store, "slow");
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(cases));
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.status, "ok") << row.case_index;
+    EXPECT_EQ(row.attempt, 1) << row.case_index;
+    EXPECT_GT(row.cpu_s, 0.3) << "case " << row.case_index << " is not slower than its lease";
+  }
+  const std::string log = testing::read_text(pool.log);
+  EXPECT_EQ(log.find("no word from its worker"), std::string::npos) << log;
+  EXPECT_EQ(log.find("re-queued"), std::string::npos) << log;
+  EXPECT_EQ(ignored_results(log, "slow"), std::optional<long>(0)) << log;
+  // each case started once on the worker
+  for (int i = 0; i < cases; ++i)
+    EXPECT_EQ(count_of(log, fmt::format("slow case {} (attempt", i)), 1U) << i << "\n" << log;
+}
+
+// one case runs far past the time limit `run --max-case-s` gives: it alone fails, with the
+// limit in its message, run exits 1, and the same worker runs the cases after it
+TEST(Service, ACaseFarPastItsTimeLimitFailsAloneAndItsWorkerRunsTheNext) {
+  const TempDir dir;
+  const auto store = dir.path() / "store.db";
+  // case 1 is a million steps (a second or more of CPU); the others a few hundred
+  const auto job = dir.write("limited.toml",
+                             "name = \"limited\"\nscenario = \"head-drop\"\n[sweep.zip]\n"
+                             "duration_s = [0.01, 1.0, 0.01, 0.01]\n"
+                             "step_s = [1e-4, 1e-6, 1e-4, 1e-4]\n");
+  const auto start = Clock::now();
+  const auto run =
+      run_process({CRASHSWEEP_BINARY, "run", job.string(), "--store", store.string(), "--domain",
+                   domain(31), "--workers", "1", "--max-case-s", "0.1", "--format", "csv"},
+                  dir.path());
+  const double took_s = std::chrono::duration<double>(Clock::now() - start).count();
+  EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+  const auto rows = rows_of(store, "limited");
+  ASSERT_EQ(rows.size(), 4U);
+  EXPECT_EQ(rows[1].status, "failed");
+  EXPECT_EQ(rows[1].message, "ran past 0.1 s");
+  EXPECT_LT(rows[1].cpu_s, 0.8) << "the case was not stopped at its limit";
+  for (const std::size_t i : {0U, 2U, 3U}) {
+    EXPECT_EQ(rows[i].status, "ok") << i;
+    EXPECT_EQ(rows[i].worker, rows[1].worker) << "case " << i << " ran on another worker";
+    EXPECT_EQ(rows[i].attempt, 1) << i;
+  }
+  std::cout << "[time limit] run with a case stopped at 0.1 s took " << took_s << " s\n";
+}
+
+// a cancel while a case of many seconds runs stops it in its worker at once: the slot is free
+// for the next job within a second, and the stopped attempt reports nothing
+TEST(Service, ACancelDuringALongCaseFreesItsWorkersSlotWithinASecond) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 10);
+  // a crash of 10 s simulated at the finest step: far longer than any wait below
+  const auto job = dir.write("long.toml",
+                             "name = \"long\"\nscenario = \"ptw-frontal\"\n[defaults]\n"
+                             "duration_s = 10.0\nstep_s = 1e-5\n");
+  ServiceProcess coordinator(pool.coordinator(), pool.log);
+  ServiceProcess worker(pool.worker(), pool.log);
+  ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
+  const std::string started =
+      fmt::format("worker {}: long case 0 (attempt 1) started", worker_id(worker));
+  ASSERT_TRUE(
+      wait_for([&] { return testing::read_text(pool.log).find(started) != std::string::npos; },
+               std::chrono::seconds(60)))
+      << testing::read_text(pool.log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // well into the case
+  const auto cancel =
+      run_process({CRASHSWEEP_BINARY, "cancel", "long", "--domain", pool.domain}, dir.path());
+  const auto cancelled_at = Clock::now();
+  ASSERT_EQ(cancel.exit_code, 0) << cancel.err << testing::read_text(pool.log);
+  const std::string stopped =
+      fmt::format("worker {}: long case 0 (attempt 1) stopped after", worker_id(worker));
+  ASSERT_TRUE(
+      wait_for([&] { return testing::read_text(pool.log).find(stopped) != std::string::npos; },
+               std::chrono::seconds(30)))
+      << testing::read_text(pool.log);
+  const double freed_s = std::chrono::duration<double>(Clock::now() - cancelled_at).count();
+  std::cout << "[cancel] the worker's slot was free " << freed_s << " s after the cancel\n";
+  EXPECT_LT(freed_s, 1.0);
+  EXPECT_NE(testing::read_text(pool.log).find("its job was cancelled"), std::string::npos);
+  // the freed slot takes the next job's case at once
+  const auto next = dir.write("next.toml", slow_job("next", 1));
+  std::vector<std::string> submit = pool.submit(next);
+  submit.insert(submit.end(), {"--wait", "--timeout-s", "120"});
+  const auto waited = run_process(submit, dir.path());
+  EXPECT_EQ(waited.exit_code, 0) << waited.out << waited.err << testing::read_text(pool.log);
+  EXPECT_EQ(rows_of(pool.store, "next")[0].worker, worker_id(worker));
+  // the stopped attempt was never stored as a result
+  EXPECT_NE(rows_of(pool.store, "long")[0].status, "ok");
+  EXPECT_EQ(rows_of(pool.store, "long")[0].result_json, "");
+}
+
+// a case that kills every worker that takes it fails after max-attempts losses in all, though
+// the coordinator is restarted after each of them: the count lives in the store
+TEST(Service, APoisonCaseFailsAfterItsLossesInAllAcrossCoordinatorRestarts) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 11);
+  const int cases = 3;
+  const std::int64_t poison = 1;
+  const auto job = dir.write("poison.toml", slow_job("poison", cases));
+  std::vector<std::string> coordinator_arguments = pool.coordinator();
+  coordinator_arguments.insert(coordinator_arguments.end(), {"--max-attempts", "3"});
+  auto coordinator = std::make_unique<ServiceProcess>(coordinator_arguments, pool.log);
+  Workers workers;
+  workers.push_back(std::make_unique<ServiceProcess>(pool.worker(), pool.log));
+  ASSERT_EQ(run_process(pool.submit(job), dir.path()).exit_code, 0);
+  const int killed = kill_poison_takers(pool, "poison", poison, workers, 5, [&] {
+    // a new coordinator on the same store, and a fresh worker
+    coordinator.reset();
+    coordinator = std::make_unique<ServiceProcess>(coordinator_arguments, pool.log);
+    workers.push_back(std::make_unique<ServiceProcess>(pool.worker(), pool.log));
+  });
+  ASSERT_TRUE(wait_for([&] { return all_finished(rows_of(pool.store, "poison"), cases); },
+                       std::chrono::seconds(120)))
+      << testing::read_text(pool.log);
+  const auto rows = rows_of(pool.store, "poison");
+  EXPECT_EQ(killed, 3);
+  expect_only_poison_failed(rows, poison, "lost 3 workers while running this case");
+  report("poison case across restarts", tally(rows, cases), std::nullopt);
+}
+
+// a JobSubmit sample as it travelled, every field and its tag kept, to be written again as it was
+struct CapturedSubmission {
+  explicit CapturedSubmission(const crashsweep_JobSubmit& s)
+      : job_id(s.job_id),
+        name(s.name),
+        spec_toml(s.spec_toml),
+        source_path(s.source_path),
+        submitter(s.submitter),
+        origin(s.origin),
+        mac(s.mac),
+        sequence(s.sequence_number),
+        sent_ns(s.sent_ns) {}
+  void write(const transport::Writer& writer) const {
+    crashsweep_JobSubmit sample{};
+    sample.job_id = const_cast<char*>(job_id.c_str());
+    sample.name = const_cast<char*>(name.c_str());
+    sample.spec_toml = const_cast<char*>(spec_toml.c_str());
+    sample.source_path = const_cast<char*>(source_path.c_str());
+    sample.submitter = const_cast<char*>(submitter.c_str());
+    sample.origin = const_cast<char*>(origin.c_str());
+    sample.sequence_number = sequence;
+    sample.sent_ns = sent_ns;
+    sample.mac = const_cast<char*>(mac.c_str());
+    writer.write(&sample);
+  }
+  std::string job_id, name, spec_toml, source_path, submitter, origin, mac;
+  std::uint64_t sequence;
+  std::int64_t sent_ns;
+};
+
+// a rogue that keeps what the pool wrote, validly tagged, and writes it again later: the cli's
+// submission after the job was cancelled (which would reopen it and run its cases) and the
+// coordinator's assignments after they ran (which the worker would run again)
+struct Replayer {
+  Replayer(const std::string& domain, const std::string& worker)
+      : participant(
+            (service::default_to_loopback(), static_cast<dds_domainid_t>(std::stoi(domain)))),
+        submit_topic(participant, transport::Channel::kJobSubmit),
+        assignment_topic(participant, transport::Channel::kCaseAssignment),
+        submit_capture(participant, submit_topic),
+        submit_replay(participant, submit_topic),
+        assignment_capture(participant, assignment_topic, service::assignment_partition(worker)),
+        assignment_replay(participant, assignment_topic, service::assignment_partition(worker)) {}
+  // everything kept so far, written again as it came; how many samples
+  static std::size_t replay(const transport::Reader& capture, const transport::Writer& replay) {
+    return capture.take([&](const void* sample) { replay.write(sample); }, 256);
+  }
+  // the submissions of job `name` kept so far
+  [[nodiscard]] std::vector<CapturedSubmission> submissions_of(const std::string& name) const {
+    std::vector<CapturedSubmission> kept;
+    submit_capture.take([&](const void* sample) {
+      const auto& submission = *static_cast<const crashsweep_JobSubmit*>(sample);
+      if (name == submission.name) kept.emplace_back(submission);
+    });
+    return kept;
+  }
+  transport::Participant participant;
+  transport::Topic submit_topic;
+  transport::Topic assignment_topic;
+  transport::Reader submit_capture;
+  transport::Writer submit_replay;
+  transport::Reader assignment_capture;
+  transport::Writer assignment_replay;
+};
+
+TEST(Service, WithAPoolSecretAReplayedSampleIsNeitherRunNorStored) {
+  const TempDir dir;
+  const Pool pool = pool_in(dir, 12);
+  const auto secret = secret_file(dir, "pool.secret", "the pool's secret, 32 bytes long");
+  ServiceProcess coordinator(with_secret(pool.coordinator(), secret), pool.log);
+  ServiceProcess worker(with_secret(pool.worker(), secret), pool.log);
+  const Replayer rogue(pool.domain, worker_id(worker));
+  ASSERT_TRUE(wait_for(
+      [&] {
+        return rogue.submit_replay.matched_readers() > 0 &&
+               rogue.assignment_replay.matched_readers() > 0;
+      },
+      std::chrono::seconds(30)))
+      << testing::read_text(pool.log);
+  // the coordinator's assignment writer for the worker must have found the rogue's reader too
+  ASSERT_TRUE(wait_for(
+      [&] { return testing::read_text(pool.log).find("joined with") != std::string::npos; },
+      std::chrono::seconds(30)));
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+
+  // the first job runs to its end; its assignments are replayed to the worker
+  const auto done = dir.write("done.toml", slow_job("done", 2));
+  std::vector<std::string> submit = with_secret(pool.submit(done), secret);
+  submit.insert(submit.end(), {"--wait", "--timeout-s", "120"});
+  ASSERT_EQ(run_process(submit, dir.path()).exit_code, 0) << testing::read_text(pool.log);
+  ASSERT_EQ(Replayer::replay(rogue.assignment_capture, rogue.assignment_replay), 2U);
+
+  // the second is cancelled mid-job, then a submission of it the rogue kept is replayed (a cli
+  // writes as soon as the coordinator matches it, so the rogue may miss one: it is submitted
+  // again, the same job, until the rogue has one)
+  const auto cancelled = dir.write("cancelled.toml", slow_job("cancelled", 8));
+  std::vector<CapturedSubmission> kept;
+  for (int tries = 0; tries < 10 && kept.empty(); ++tries) {
+    ASSERT_EQ(run_process(with_secret(pool.submit(cancelled), secret), dir.path()).exit_code, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    kept = rogue.submissions_of("cancelled");
+  }
+  ASSERT_FALSE(kept.empty()) << "the rogue never saw a submission";
+  ASSERT_TRUE(case_running_on(pool, "cancelled", worker)) << testing::read_text(pool.log);
+  ASSERT_EQ(
+      run_process(
+          with_secret({CRASHSWEEP_BINARY, "cancel", "cancelled", "--domain", pool.domain}, secret),
+          dir.path())
+          .exit_code,
+      0);
+  ASSERT_TRUE(wait_for(
+      [&] {
+        return store::Store(pool.store).job("cancelled")->state == store::JobState::kCancelled;
+      },
+      std::chrono::seconds(30)));
+  const std::size_t started_before = starts_of(testing::read_text(pool.log), "cancelled");
+  const std::size_t accepted_before =
+      count_of(testing::read_text(pool.log), "job cancelled (2) accepted");
+  for (const auto& submission : kept) submission.write(rogue.submit_replay);
+
+  // given time to act on them: nothing is run again, the cancelled job stays cancelled
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  const std::string log = testing::read_text(pool.log);
+  EXPECT_EQ(store::Store(pool.store).job("cancelled")->state, store::JobState::kCancelled) << log;
+  EXPECT_EQ(starts_of(log, "cancelled"), started_before) << log;
+  for (int i = 0; i < 2; ++i)
+    EXPECT_EQ(count_of(log, fmt::format("done case {} (attempt 1) started", i)), 1U) << log;
+  EXPECT_NE(log.find("a JobSubmit sample replayed"), std::string::npos) << log;
+  EXPECT_NE(log.find("a CaseAssignment sample replayed"), std::string::npos) << log;
+  EXPECT_EQ(count_of(log, "job cancelled (2) accepted"), accepted_before) << log;
 }
 
 TEST(Service, ABadServiceOptionIsExit2) {

@@ -51,7 +51,7 @@ void add_worker(Scheduler& scheduler, const std::string& id, std::uint32_t slots
   info.id = id;
   info.slots = slots;
   info.model_version = model;
-  scheduler.worker_seen(info);
+  scheduler.worker_seen(info, Clock::time_point{});
   scheduler.worker_reachable(id);
 }
 
@@ -81,6 +81,7 @@ constexpr Clock::time_point kStart{std::chrono::seconds(1000)};
 TEST(Scheduler, ACaseOutlivingItsLeaseIsHandedOutAgainWithTheNextAttempt) {
   Scheduler scheduler(options(30.0));
   add_worker(scheduler, "w1", 1);
+  add_worker(scheduler, "w2", 1);
   scheduler.job_submitted(summary(1, "j", 1), pending(0, 1), "s1", kStart);
   const Decisions first = scheduler.tick(kStart);
   ASSERT_EQ(first.assignments.size(), 1U);
@@ -88,8 +89,10 @@ TEST(Scheduler, ACaseOutlivingItsLeaseIsHandedOutAgainWithTheNextAttempt) {
   EXPECT_EQ(first.handouts.size(), first.assignments.size());
   // just inside the lease nothing moves
   EXPECT_TRUE(scheduler.tick(kStart + 29s).assignments.empty());
+  // its worker never named it: the other one, which has spoken, takes it
   const Decisions again = scheduler.tick(kStart + 31s);
   ASSERT_EQ(again.assignments.size(), 1U);
+  EXPECT_NE(again.assignments[0].worker, first.assignments[0].worker);
   EXPECT_EQ(again.assignments[0].attempt, 2U);
   EXPECT_EQ(again.handouts[0].attempt, 2);
   EXPECT_EQ(scheduler.counts("j")->reassigned, 1U);
@@ -302,7 +305,7 @@ TEST(Scheduler, OnlyReachableWorkersOfTheModelVersionGetCases) {
   unmatched.id = "w-unmatched";
   unmatched.slots = 1;
   unmatched.model_version = kModel;
-  scheduler.worker_seen(unmatched);
+  scheduler.worker_seen(unmatched, Clock::time_point{});
   add_worker(scheduler, "w-old", 1, "model-0");
   scheduler.job_submitted(summary(1, "j", 2), pending(0, 2), "s1", kStart);
   EXPECT_TRUE(scheduler.tick(kStart).assignments.empty());
@@ -333,6 +336,223 @@ TEST(Scheduler, TheNextDeadlineIsTheEarliestLeaseOrProgressDue) {
   const auto deadline = scheduler.next_deadline();
   ASSERT_TRUE(deadline);
   EXPECT_EQ(*deadline, kStart + 30s);
+}
+
+// a worker's status naming the cases it holds, as its announcements do
+void holds(Scheduler& scheduler, const std::string& id, std::uint32_t slots,
+           const std::vector<service::Assignment>& cases, Clock::time_point now) {
+  service::WorkerInfo info;
+  info.id = id;
+  info.slots = slots;
+  info.model_version = kModel;
+  for (const auto& held : cases)
+    info.cases.push_back({held.job, held.case_index, held.attempt, true});
+  scheduler.worker_seen(info, now);
+}
+
+TEST(Scheduler, ACaseItsWorkerKeepsNamingOutlivesItsLeaseWithoutGoingOutAgain) {
+  Scheduler scheduler(options(0.3));
+  add_worker(scheduler, "w1", 1);
+  scheduler.job_submitted(summary(1, "j", 1), pending(0, 1), "s1", kStart);
+  const Decisions first = scheduler.tick(kStart);
+  ASSERT_EQ(first.assignments.size(), 1U);
+  // a case of 2 s, its worker naming it every 0.1 s: never handed out again
+  Clock::time_point now = kStart;
+  for (int i = 1; i <= 20; ++i) {
+    now = kStart + i * 100ms;
+    holds(scheduler, "w1", 1, first.assignments, now);
+    const Decisions during = scheduler.tick(now);
+    EXPECT_TRUE(during.assignments.empty()) << i;
+    EXPECT_TRUE(during.stops.empty()) << i;
+    EXPECT_TRUE(during.losses.empty()) << i;
+  }
+  scheduler.result(result_of(first.assignments[0]));
+  const Decisions end = scheduler.tick(now + 10ms);
+  ASSERT_EQ(end.records.size(), 1U);
+  EXPECT_EQ(end.records[0].attempt, 1);
+  EXPECT_EQ(scheduler.counts("j"), std::nullopt);  // completed
+}
+
+TEST(Scheduler, ACaseItsWorkerStopsNamingCountsAsALossAndFailsAtTheLimitSayingSo) {
+  SchedulerOptions limited = options(0.5);
+  limited.max_attempts = 2;
+  Scheduler scheduler(limited);
+  add_worker(scheduler, "w1", 1);
+  scheduler.job_submitted(summary(7, "j", 1), pending(0, 1), "s1", kStart);
+  const Decisions first = scheduler.tick(kStart);
+  ASSERT_EQ(first.assignments.size(), 1U);
+  // the worker is alive (it announces) but no longer names the case: a hung slot, a lost sample
+  holds(scheduler, "w1", 1, {}, kStart + 400ms);
+  const Decisions expired = scheduler.tick(kStart + 600ms);
+  // the count goes to the store, so a restarted coordinator goes on from it
+  ASSERT_EQ(expired.losses.size(), 1U);
+  EXPECT_EQ(expired.losses[0].job_id, 7);
+  EXPECT_EQ(expired.losses[0].case_index, 0);
+  EXPECT_EQ(expired.losses[0].silences, 1);
+  EXPECT_EQ(expired.losses[0].lost_workers, 0);
+  // a worker silent about its cases gets none until it speaks again
+  EXPECT_TRUE(expired.assignments.empty());
+  EXPECT_TRUE(scheduler.tick(kStart + 650ms).assignments.empty());
+  holds(scheduler, "w1", 1, {}, kStart + 700ms);
+  const Decisions again = scheduler.tick(kStart + 700ms);
+  ASSERT_EQ(again.assignments.size(), 1U);
+  EXPECT_EQ(again.assignments[0].attempt, 2U);
+  holds(scheduler, "w1", 1, {}, kStart + 900ms);
+  const Decisions failed = scheduler.tick(kStart + 1300ms);
+  EXPECT_TRUE(failed.assignments.empty());
+  ASSERT_EQ(failed.records.size(), 1U);
+  EXPECT_EQ(failed.records[0].outcome.status, study::CaseStatus::kFailed);
+  EXPECT_EQ(failed.records[0].outcome.message, "no word from its worker for 0.5 s, 2 times");
+}
+
+TEST(Scheduler, LossesStoredBeforeARestartCountTowardTheLimitAfterIt) {
+  SchedulerOptions limited = options(3600.0);
+  limited.max_attempts = 3;
+  Scheduler scheduler(limited);
+  // the store says: two hand-outs, two workers lost running it
+  auto cases = pending(0, 1, 2);
+  cases[0].lost_workers = 2;
+  scheduler.job_submitted(summary(1, "j", 1), cases, "", kStart);
+  add_worker(scheduler, "w1", 1);
+  const Decisions handed = scheduler.tick(kStart);
+  ASSERT_EQ(handed.assignments.size(), 1U);
+  EXPECT_EQ(handed.assignments[0].attempt, 3U);
+  scheduler.worker_lost("w1", "lost liveliness");
+  const Decisions failed = scheduler.tick(kStart + 1s);
+  ASSERT_EQ(failed.records.size(), 1U);
+  EXPECT_EQ(failed.records[0].outcome.message, "lost 3 workers while running this case");
+}
+
+TEST(Scheduler, AWorkerNamingASupersededAttemptIsToldToStopItOnce) {
+  Scheduler scheduler(options(0.3));
+  add_worker(scheduler, "w1", 1);
+  add_worker(scheduler, "w2", 1);
+  scheduler.job_submitted(summary(1, "j", 1), pending(0, 1), "s1", kStart);
+  const Decisions first = scheduler.tick(kStart);
+  ASSERT_EQ(first.assignments.size(), 1U);
+  const std::string old_worker = first.assignments[0].worker;
+  // its worker says nothing of it for a lease: the case goes out again
+  const Decisions again = scheduler.tick(kStart + 400ms);
+  ASSERT_EQ(again.assignments.size(), 1U);
+  EXPECT_EQ(again.assignments[0].attempt, 2U);
+  const std::string new_worker = again.assignments[0].worker;
+  // the first worker speaks again, still on attempt 1: it is told to stop it, once
+  std::vector<service::Assignment> old_holds = first.assignments;
+  if (new_worker == old_worker) old_holds.push_back(again.assignments[0]);
+  holds(scheduler, old_worker, 1, old_holds, kStart + 500ms);
+  const Decisions told = scheduler.tick(kStart + 500ms);
+  ASSERT_EQ(told.stops.size(), 1U);
+  EXPECT_TRUE(told.stops[0].stop);
+  EXPECT_EQ(told.stops[0].worker, old_worker);
+  EXPECT_EQ(told.stops[0].attempt, 1U);
+  EXPECT_EQ(told.stops[0].reason, "it was handed out again");
+  EXPECT_TRUE(told.assignments.empty());
+  holds(scheduler, old_worker, 1, old_holds, kStart + 600ms);
+  if (new_worker != old_worker) holds(scheduler, new_worker, 1, again.assignments, kStart + 600ms);
+  const Decisions later = scheduler.tick(kStart + 600ms);
+  EXPECT_TRUE(later.stops.empty());
+  EXPECT_TRUE(later.assignments.empty());
+}
+
+TEST(Scheduler, AStatusWrittenBeforeTheWorkersLatestResultStopsNothing) {
+  Scheduler scheduler(options(3600.0));
+  add_worker(scheduler, "w1", 1);
+  scheduler.job_submitted(summary(1, "j", 2), pending(0, 2), "s1", kStart);
+  const Decisions first = scheduler.tick(kStart);
+  ASSERT_EQ(first.assignments.size(), 2U);
+  // case 0's result (the worker's sample 10), then a status it wrote before it (sample 9)
+  service::Result done = result_of(first.assignments[0]);
+  done.stamp = {"w1-run", 10, 0};
+  scheduler.result(done);
+  service::WorkerInfo stale;
+  stale.id = "w1";
+  stale.slots = 1;
+  stale.model_version = kModel;
+  stale.stamp = {"w1-run", 9, 0};
+  for (const auto& a : first.assignments)
+    stale.cases.push_back({a.job, a.case_index, a.attempt, true});
+  scheduler.worker_seen(stale, kStart + 1s);
+  EXPECT_TRUE(scheduler.tick(kStart + 1s).stops.empty());
+  // a status written after it that still names case 0 is told to stop it
+  service::WorkerInfo later = stale;
+  later.stamp = {"w1-run", 11, 0};
+  scheduler.worker_seen(later, kStart + 2s);
+  const Decisions told = scheduler.tick(kStart + 2s);
+  ASSERT_EQ(told.stops.size(), 1U);
+  EXPECT_EQ(told.stops[0].case_index, first.assignments[0].case_index);
+  EXPECT_EQ(told.stops[0].reason, "the case has its result");
+}
+
+TEST(Scheduler, ACancelTellsEveryWorkerHoldingTheJobsCasesToStopThem) {
+  Scheduler scheduler(options(3600.0));
+  add_worker(scheduler, "w1", 2);
+  add_worker(scheduler, "w2", 1);
+  scheduler.job_submitted(summary(1, "j", 10), pending(0, 10), "s1", kStart);
+  const Decisions first = scheduler.tick(kStart);
+  ASSERT_EQ(first.assignments.size(), 5U);  // 3 + 2: each its slots and one more
+  scheduler.cancel(summary(1, "j", 10));
+  const Decisions cancelled = scheduler.tick(kStart + 1s);
+  ASSERT_EQ(cancelled.stops.size(), first.assignments.size());
+  for (const auto& stop : cancelled.stops) {
+    EXPECT_EQ(stop.reason, "its job was cancelled");
+    const auto handed =
+        std::find_if(first.assignments.begin(), first.assignments.end(), [&](const auto& a) {
+          return a.case_index == stop.case_index && a.worker == stop.worker &&
+                 a.attempt == stop.attempt;
+        });
+    EXPECT_NE(handed, first.assignments.end()) << stop.case_index;
+  }
+  // still named by the worker a moment later: not told again
+  std::vector<service::Assignment> on_w2;
+  for (const auto& a : first.assignments) {
+    if (a.worker == "w2") on_w2.push_back(a);
+  }
+  ASSERT_FALSE(on_w2.empty());
+  holds(scheduler, "w1", 2, {}, kStart + 2s);
+  holds(scheduler, "w2", 1, on_w2, kStart + 2s);
+  EXPECT_TRUE(scheduler.tick(kStart + 2s).stops.empty());
+}
+
+TEST(Scheduler, AfterARestartACaseItsWorkerStillHoldsIsTakenAsRunningThereNotRunTwice) {
+  Scheduler scheduler(options(3600.0));
+  // the store: case 0 handed out once (to w1), case 1 never
+  auto cases = pending(0, 2);
+  cases[0].attempt = 1;
+  scheduler.job_submitted(summary(1, "j", 2), cases, "", kStart);
+  service::Assignment running;
+  running.job = "j";
+  running.case_index = 0;
+  running.attempt = 1;
+  holds(scheduler, "w1", 1, {running}, kStart);
+  scheduler.worker_reachable("w1");
+  const Decisions first = scheduler.tick(kStart);
+  EXPECT_TRUE(first.stops.empty());
+  // only case 1 goes out (w1 holds case 0 and takes one more)
+  ASSERT_EQ(first.assignments.size(), 1U);
+  EXPECT_EQ(first.assignments[0].case_index, 1U);
+  // and w1's result of attempt 1 is taken
+  service::Assignment adopted = running;
+  adopted.worker = "w1";
+  scheduler.result(result_of(adopted));
+  const Decisions taken = scheduler.tick(kStart + 1s);
+  ASSERT_EQ(taken.records.size(), 1U);
+  EXPECT_EQ(taken.records[0].case_index, 0);
+  EXPECT_EQ(taken.records[0].attempt, 1);
+}
+
+TEST(Scheduler, AJobsTimeLimitGoesOutWithItsCasesAndTheFileWinsOverTheCoordinator) {
+  SchedulerOptions limited = options(3600.0);
+  limited.max_case_s = 30.0;
+  Scheduler scheduler(limited);
+  add_worker(scheduler, "w1", 4);
+  scheduler.job_submitted(summary(1, "coordinator", 1), pending(0, 1), "s1", kStart);
+  study::JobLimits limits;
+  limits.case_s = 2.5;
+  scheduler.job_submitted(summary(2, "file", 1), pending(0, 1), "s2", kStart, limits);
+  const Decisions first = scheduler.tick(kStart);
+  ASSERT_EQ(first.assignments.size(), 2U);
+  for (const auto& assignment : first.assignments)
+    EXPECT_EQ(assignment.max_case_s, assignment.job == "file" ? 2.5 : 30.0) << assignment.job;
 }
 
 TEST(DropLog, SaysAKindAtOnceThenCountsItAtMostOncePerInterval) {

@@ -132,6 +132,71 @@ TEST(Store, AReopenedStoreResumesItsUnfinishedJobs) {
   EXPECT_THROW(Store(dir.path() / "no" / "such" / "dir.db"), StoreError);
 }
 
+// the coordinator's loss counts live in the store: a restarted one reads them back; a store of
+// an older build without their columns gains them, zero for its cases
+TEST(Store, LossCountsSurviveAReopenAndAnOlderStoreGainsTheirColumns) {
+  const testing::TempDir dir;
+  const auto path = dir.path() / "crashsweep.db";
+  std::int64_t id = 0;
+  {
+    Store store(path);
+    id = store.create_job(study::load_job(job_path("smoke.toml")), "m1").id;
+    store.mark_running({{id, 1, "w1", 1}});
+    store.record_losses({{id, 1, 2, 1}});
+  }
+  {
+    const Store reopened(path);
+    const auto pending = reopened.pending_cases(id);
+    ASSERT_GE(pending.size(), 2U);
+    EXPECT_EQ(pending[1].attempt, 1);
+    EXPECT_EQ(pending[1].lost_workers, 2);
+    EXPECT_EQ(pending[1].silences, 1);
+    EXPECT_EQ(pending[0].lost_workers, 0);
+  }
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.string().c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db,
+                           "ALTER TABLE cases DROP COLUMN lost_workers; ALTER TABLE cases DROP "
+                           "COLUMN silences;",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK)
+        << sqlite3_errmsg(db);
+    sqlite3_close(db);
+  }
+  Store older(path);
+  const auto pending = older.pending_cases(id);
+  ASSERT_GE(pending.size(), 2U);
+  EXPECT_EQ(pending[1].lost_workers, 0);
+  older.record_losses({{id, 1, 1, 0}});
+  EXPECT_EQ(older.pending_cases(id)[1].lost_workers, 1);
+}
+
+// a read-only open reads the header and the schema, not every page: a file cut short is still
+// refused at once, by the size its header gives; the latest job is found without the others
+TEST(Store, AReadOnlyOpenRefusesAStoreCutShortAndFindsTheLatestJob) {
+  const testing::TempDir dir;
+  const auto path = dir.path() / "crashsweep.db";
+  std::int64_t second = 0;
+  {
+    Store store(path);
+    EXPECT_FALSE(store.latest_job());
+    (void)store.create_job(study::load_job(job_path("smoke.toml")), "m1");
+    second = store.create_job(study::load_job(job_path("thesis-table-7-1.toml")), "m1").id;
+  }
+  {
+    const Store reader(path, StoreOptions{.read_only = true});
+    ASSERT_TRUE(reader.latest_job());
+    EXPECT_EQ(reader.latest_job()->id, second);
+    EXPECT_EQ(reader.latest_job()->cases, 9);
+  }
+  const auto size = std::filesystem::file_size(path);
+  ASSERT_GT(size, 8192U);
+  std::filesystem::resize_file(path, size - 4096);
+  EXPECT_THROW(Store(path, StoreOptions{.read_only = true}), UnusableStore);
+  EXPECT_THROW(Store{path}, UnusableStore);
+}
+
 // a store an older build made, before the first landing's metrics: opened, it gains their
 // columns (empty for its old rows) and takes the new results
 TEST(Store, AStoreOfAnOlderBuildGainsTheNewMetricColumns) {

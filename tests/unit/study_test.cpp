@@ -63,6 +63,28 @@ TEST(JobFile, ZippedListsAreCrossedWithTheOthersZipSlowest) {
   EXPECT_EQ(number(smoke.cases[2], "impact_speed_mps"), 2.716);
 }
 
+TEST(JobFile, LimitsGiveEachCaseATimeAndRefuseWhatIsNoTime) {
+  const std::string head = "name = \"j\"\nscenario = \"head-drop\"\n";
+  EXPECT_FALSE(study::parse_job(head, "job.toml").limits.case_s);
+  const study::Job limited = study::parse_job(head + "[limits]\ncase_s = 2.5\n", "job.toml");
+  EXPECT_EQ(limited.limits.case_s, std::optional<double>(2.5));
+  EXPECT_EQ(study::parse_job_limits(head + "[limits]\ncase_s = 2.5\n", "job.toml").case_s,
+            std::optional<double>(2.5));
+  EXPECT_NE(testing::job_refusal(head + "[limits]\ncase_s = 0\n")
+                .find("job.toml:4: limits: case_s: must be over 0 s"),
+            std::string::npos)
+      << testing::job_refusal(head + "[limits]\ncase_s = 0\n");
+  EXPECT_NE(testing::job_refusal(head + "[limits]\ncase_s = \"long\"\n")
+                .find("job.toml:4: limits: case_s: expected a number"),
+            std::string::npos);
+  EXPECT_NE(testing::job_refusal(head + "[limits]\nwall_s = 3\n")
+                .find("job.toml:4: limits: wall_s: unknown key"),
+            std::string::npos);
+  EXPECT_NE(
+      testing::job_refusal(head + "limits = 3\n").find("job.toml:3: limits: expected a table"),
+      std::string::npos);
+}
+
 TEST(JobFile, EveryErrorNamesTheLineAndTheKey) {
   const std::string head = "name = \"j\"\nscenario = \"ptw-frontal\"\n";
   EXPECT_NE(testing::job_refusal(head + "colour = 1\n").find("job.toml:3: colour: unknown key"),

@@ -133,15 +133,21 @@ std::string content(const Progress& value) {
 }
 
 std::string content(const WorkerInfo& value) {
-  return Content("WorkerStatus")
-      .add(value.id)
+  Content bytes("WorkerStatus");
+  bytes.add(value.id)
       .add(value.host)
       .add(static_cast<std::uint64_t>(static_cast<std::uint32_t>(value.pid)))
       .add(std::uint64_t{value.slots})
       .add(std::uint64_t{value.free_slots})
       .add(value.completed)
-      .add(value.model_version)
-      .bytes();
+      .add(value.model_version);
+  bytes.add(static_cast<std::uint64_t>(value.cases.size()));
+  for (const HeldCase& held : value.cases)
+    bytes.add(held.job)
+        .add(std::uint64_t{held.case_index})
+        .add(std::uint64_t{held.attempt})
+        .add(std::uint64_t{held.running ? 1U : 0U});
+  return bytes.bytes();
 }
 
 std::string content(const Assignment& value) {
@@ -164,7 +170,10 @@ std::string content(const Assignment& value) {
     else
       bytes.add(std::get<std::string>(parameter));
   }
-  return bytes.bytes();
+  return bytes.add(std::uint64_t{value.stop ? 1U : 0U})
+      .add(value.max_case_s)
+      .add(value.reason)
+      .bytes();
 }
 
 std::string content(const Result& value) {
@@ -190,21 +199,53 @@ std::string content(const Control& value) {
   return Content("JobControl").add(value.job).add(std::uint64_t{crashsweep_CONTROL_CANCEL}).bytes();
 }
 
+// what a tag covers beside the value: the writer's incarnation and its place in what it wrote
+std::string content(const Stamp& stamp) {
+  return Content("Stamp")
+      .add(stamp.origin)
+      .add(stamp.sequence)
+      .add(static_cast<std::uint64_t>(stamp.sent_ns))
+      .bytes();
+}
+
 // the tag a value is written with; in an open pool none, and no content built for it (a
 // result's JSON is tens of kB)
 template <typename Value>
-std::string tag_of(const Value& value, const PoolKey& key) {
-  return key.present() ? key.tag(content(value)) : std::string();
+std::string tag_of(const Value& value, const Stamp& stamp, const PoolKey& key) {
+  return key.present() ? key.tag(content(value) + content(stamp)) : std::string();
 }
 
-// a value read from the wire, once its tag is checked (in an open pool, as it came)
-template <typename Value>
-Value checked(Value value, const char* tag, const PoolKey& key, const char* topic) {
-  if (key.present() &&
-      !key.accepts(content(value), tag != nullptr ? std::string_view(tag) : std::string_view()))
+// the stamp a sample carries
+template <typename Sample>
+Stamp stamp_of(const Sample& sample) {
+  return Stamp{text(sample.origin), sample.sequence_number, sample.sent_ns};
+}
+
+// a value read from the wire, once its tag is checked and, with a guard, once it is known to be
+// no replay (in an open pool, as it came)
+template <typename Value, typename Sample>
+Value checked(Value value, const Sample& sample, const PoolKey& key, ReplayGuard* replay,
+              const char* topic, std::string_view instance) {
+  if (!key.present()) return value;
+  const Stamp stamp = stamp_of(sample);
+  const std::string_view tag =
+      sample.mac != nullptr ? std::string_view(sample.mac) : std::string_view();
+  if (!key.accepts(content(value) + content(stamp), tag))
     throw UnauthenticSample(
         fmt::format("a {} sample without a valid HMAC under the pool secret", topic));
+  if (replay != nullptr && !replay->accept(stamp, instance, wall_clock_ns()))
+    throw UnauthenticSample(fmt::format(
+        "a {} sample replayed (taken before, or written too long ago by its stamp)", topic));
   return value;
+}
+
+// a sample's stamp and tag, set before it is written (the strings stay in `mac` and `stamp`)
+template <typename Sample>
+void seal(Sample& sample, const Stamp& stamp, const std::string& mac) {
+  sample.origin = text(stamp.origin);
+  sample.sequence_number = stamp.sequence;
+  sample.sent_ns = stamp.sent_ns;
+  sample.mac = text(mac);
 }
 
 }  // namespace
@@ -232,19 +273,21 @@ bool is_terminal(JobState state) {
 }
 
 void write(const transport::Writer& writer, const Submission& submission, const PoolKey& key) {
-  const std::string mac = tag_of(submission, key);
+  const Stamp stamp = next_stamp();
+  const std::string mac = tag_of(submission, stamp, key);
   crashsweep_JobSubmit sample{};
   sample.job_id = text(submission.id);
   sample.name = text(submission.name);
   sample.spec_toml = text(submission.spec_toml);
   sample.source_path = text(submission.source_path);
   sample.submitter = text(submission.submitter);
-  sample.mac = text(mac);
+  seal(sample, stamp, mac);
   writer.write(&sample);
 }
 
 void write(const transport::Writer& writer, const Progress& progress, const PoolKey& key) {
-  const std::string mac = tag_of(progress, key);
+  const Stamp stamp = next_stamp();
+  const std::string mac = tag_of(progress, stamp, key);
   crashsweep_JobStatus sample{};
   sample.job_id = text(progress.job);
   sample.name = text(progress.name);
@@ -258,12 +301,13 @@ void write(const transport::Writer& writer, const Progress& progress, const Pool
   sample.cases_per_second = progress.cases_per_second;
   sample.eta_s = progress.eta_s;
   sample.message = text(progress.message);
-  sample.mac = text(mac);
+  seal(sample, stamp, mac);
   writer.write(&sample);
 }
 
 void write(const transport::Writer& writer, const WorkerInfo& worker, const PoolKey& key) {
-  const std::string mac = tag_of(worker, key);
+  const Stamp stamp = next_stamp();
+  const std::string mac = tag_of(worker, stamp, key);
   crashsweep_WorkerStatus sample{};
   sample.worker_id = text(worker.id);
   sample.host = text(worker.host);
@@ -272,12 +316,22 @@ void write(const transport::Writer& writer, const WorkerInfo& worker, const Pool
   sample.free_slots = worker.free_slots;
   sample.cases_completed = worker.completed;
   sample.model_version = text(worker.model_version);
-  sample.mac = text(mac);
+  // the held cases' job names stay in `worker` while the sample points at them
+  std::vector<crashsweep_HeldCase> cases;
+  cases.reserve(worker.cases.size());
+  for (const HeldCase& held : worker.cases)
+    cases.push_back({text(held.job), held.case_index, held.attempt, held.running});
+  sample.cases._maximum = static_cast<uint32_t>(cases.size());
+  sample.cases._length = static_cast<uint32_t>(cases.size());
+  sample.cases._buffer = cases.data();
+  sample.cases._release = false;
+  seal(sample, stamp, mac);
   writer.write(&sample);
 }
 
 void write(const transport::Writer& writer, const Assignment& assignment, const PoolKey& key) {
-  const std::string mac = tag_of(assignment, key);
+  const Stamp stamp = next_stamp();
+  const std::string mac = tag_of(assignment, stamp, key);
   // the parameters' names and texts stay in `assignment` while the sample points at them
   std::vector<crashsweep_CaseParameter> parameters;
   parameters.reserve(assignment.parameters.size());
@@ -310,12 +364,16 @@ void write(const transport::Writer& writer, const Assignment& assignment, const 
   sample.parameters._length = static_cast<uint32_t>(parameters.size());
   sample.parameters._buffer = parameters.data();
   sample.parameters._release = false;
-  sample.mac = text(mac);
+  sample.action = assignment.stop ? crashsweep_ASSIGN_STOP : crashsweep_ASSIGN_RUN;
+  sample.max_case_s = assignment.max_case_s;
+  sample.reason = text(assignment.reason);
+  seal(sample, stamp, mac);
   writer.write(&sample);
 }
 
 void write(const transport::Writer& writer, const Result& result, const PoolKey& key) {
-  const std::string mac = tag_of(result, key);
+  const Stamp stamp = next_stamp();
+  const std::string mac = tag_of(result, stamp, key);
   // the metrics a case produced, by name (one that did not happen is not sent)
   std::vector<crashsweep_Metric> metrics;
   for (const auto& column : study::kMetricColumns) {
@@ -337,27 +395,28 @@ void write(const transport::Writer& writer, const Result& result, const PoolKey&
   sample.metrics._buffer = metrics.data();
   sample.metrics._release = false;
   sample.result_json = text(result.outcome.result_json);
-  sample.mac = text(mac);
+  seal(sample, stamp, mac);
   writer.write(&sample);
 }
 
 void write(const transport::Writer& writer, const Control& control, const PoolKey& key) {
-  const std::string mac = tag_of(control, key);
+  const Stamp stamp = next_stamp();
+  const std::string mac = tag_of(control, stamp, key);
   crashsweep_JobControl sample{};
   sample.job_id = text(control.job);
   sample.action = crashsweep_CONTROL_CANCEL;
-  sample.mac = text(mac);
+  seal(sample, stamp, mac);
   writer.write(&sample);
 }
 
-Submission submission_from(const void* sample, const PoolKey& key) {
+Submission submission_from(const void* sample, const PoolKey& key, ReplayGuard* replay) {
   const auto& s = *static_cast<const crashsweep_JobSubmit*>(sample);
   return checked(Submission{text(s.job_id), text(s.name), text(s.spec_toml), text(s.source_path),
                             text(s.submitter)},
-                 s.mac, key, "JobSubmit");
+                 s, key, replay, "JobSubmit", text(s.job_id));
 }
 
-Progress progress_from(const void* sample, const PoolKey& key) {
+Progress progress_from(const void* sample, const PoolKey& key, ReplayGuard* replay) {
   const auto& s = *static_cast<const crashsweep_JobStatus*>(sample);
   Progress progress;
   progress.job = text(s.job_id);
@@ -372,21 +431,25 @@ Progress progress_from(const void* sample, const PoolKey& key) {
   progress.cases_per_second = s.cases_per_second;
   progress.eta_s = s.eta_s;
   progress.message = text(s.message);
-  return checked(std::move(progress), s.mac, key, "JobStatus");
+  return checked(std::move(progress), s, key, replay, "JobStatus", text(s.job_id));
 }
 
-WorkerInfo worker_from(const void* sample, const PoolKey& key) {
+WorkerInfo worker_from(const void* sample, const PoolKey& key, ReplayGuard* replay) {
   const auto& s = *static_cast<const crashsweep_WorkerStatus*>(sample);
-  return checked(WorkerInfo{text(s.worker_id), text(s.host), s.pid, s.slots, s.free_slots,
-                            s.cases_completed, text(s.model_version)},
-                 s.mac, key, "WorkerStatus");
+  WorkerInfo worker{text(s.worker_id), text(s.host),          s.pid, s.slots,    s.free_slots,
+                    s.cases_completed, text(s.model_version), {},    stamp_of(s)};
+  for (uint32_t i = 0; i < s.cases._length; ++i) {
+    const crashsweep_HeldCase& held = s.cases._buffer[i];
+    worker.cases.push_back({text(held.job_id), held.case_index, held.attempt, held.running});
+  }
+  return checked(std::move(worker), s, key, replay, "WorkerStatus", text(s.worker_id));
 }
 
 std::string worker_key_from(const void* sample) {
   return text(static_cast<const crashsweep_WorkerStatus*>(sample)->worker_id);
 }
 
-Assignment assignment_from(const void* sample, const PoolKey& key) {
+Assignment assignment_from(const void* sample, const PoolKey& key, ReplayGuard* replay) {
   const auto& s = *static_cast<const crashsweep_CaseAssignment*>(sample);
   Assignment assignment;
   assignment.job = text(s.job_id);
@@ -412,14 +475,24 @@ Assignment assignment_from(const void* sample, const PoolKey& key) {
     }
     assignment.parameters.emplace(text(parameter.name), std::move(value));
   }
-  return checked(std::move(assignment), s.mac, key, "CaseAssignment");
+  // an action this build does not know is never read as one it does
+  int action = 0;
+  static_assert(sizeof(s.action) == sizeof(action));
+  std::memcpy(&action, &s.action, sizeof action);
+  if (action != crashsweep_ASSIGN_RUN && action != crashsweep_ASSIGN_STOP)
+    throw std::invalid_argument(fmt::format("unknown assignment action {} on the wire", action));
+  assignment.stop = action == crashsweep_ASSIGN_STOP;
+  assignment.max_case_s = s.max_case_s;
+  assignment.reason = text(s.reason);
+  return checked(std::move(assignment), s, key, replay, "CaseAssignment",
+                 fmt::format("{}/{}", assignment.job, assignment.case_index));
 }
 
 std::string assignment_partition(const std::string& worker_id) {
   return "crashsweep.worker." + worker_id;
 }
 
-Result result_from(const void* sample, const PoolKey& key) {
+Result result_from(const void* sample, const PoolKey& key, ReplayGuard* replay) {
   const auto& s = *static_cast<const crashsweep_CaseResult*>(sample);
   Result result;
   result.job = text(s.job_id);
@@ -439,12 +512,14 @@ Result result_from(const void* sample, const PoolKey& key) {
     result.outcome.metrics.*column->field = s.metrics._buffer[i].value;
   }
   result.outcome.result_json = text(s.result_json);
-  return checked(std::move(result), s.mac, key, "CaseResult");
+  result.stamp = stamp_of(s);
+  return checked(std::move(result), s, key, replay, "CaseResult",
+                 fmt::format("{}/{}", result.job, result.case_index));
 }
 
-Control control_from(const void* sample, const PoolKey& key) {
+Control control_from(const void* sample, const PoolKey& key, ReplayGuard* replay) {
   const auto& s = *static_cast<const crashsweep_JobControl*>(sample);
-  return checked(Control{text(s.job_id)}, s.mac, key, "JobControl");
+  return checked(Control{text(s.job_id)}, s, key, replay, "JobControl", text(s.job_id));
 }
 
 }  // namespace crashsweep::service

@@ -83,8 +83,7 @@ ResultSet result_set_of_store(const std::filesystem::path& path, const std::stri
   const Store store(path, StoreOptions{.read_only = true});
   std::optional<JobSummary> job;
   if (job_name.empty()) {
-    const auto all = store.jobs();
-    if (!all.empty()) job = all.back();
+    job = store.latest_job();
   } else {
     job = store.job(job_name);
   }

@@ -30,6 +30,8 @@ CREATE TABLE IF NOT EXISTS cases (
   state TEXT NOT NULL,            -- pending, running, done
   attempt INTEGER NOT NULL DEFAULT 0,
   worker TEXT,
+  lost_workers INTEGER NOT NULL DEFAULT 0,  -- hand-outs whose worker was lost running it
+  silences INTEGER NOT NULL DEFAULT 0,      -- hand-outs whose worker stopped reporting it
   PRIMARY KEY (job_id, case_index)
 );
 CREATE INDEX IF NOT EXISTS cases_by_key ON cases(key);
@@ -210,7 +212,9 @@ Store::Store(const std::filesystem::path& path, StoreOptions options) : path_(pa
   try {
     // one writer, readers beside it; wait for a lock rather than fail at once
     sqlite3_busy_timeout(db_, 5000);
-    if (existing) quick_check();
+    // the full pass over the pages before a writer touches the file; a reader finds a damaged
+    // page when it reads it
+    if (existing && (!options.read_only || options.check_pages)) quick_check();
     if (!options.read_only) {
       execute("PRAGMA journal_mode=WAL");
       execute(options.durable ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
@@ -220,7 +224,7 @@ Store::Store(const std::filesystem::path& path, StoreOptions options) : path_(pa
     execute("PRAGMA mmap_size=268435456");
     if (!options.read_only) {
       execute(schema().c_str());
-      add_missing_metric_columns();
+      add_missing_columns();
     } else {
       Statement tables(db_,
                        "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name IN "
@@ -240,10 +244,29 @@ void Store::require_sqlite_header(const std::filesystem::path& path) {
   // every SQLite database begins with these 16 bytes (sqlite.org/fileformat.html, 1.3)
   constexpr std::string_view kHeader("SQLite format 3\0", 16);
   std::ifstream file(path, std::ios::binary);
-  std::string start(kHeader.size(), '\0');
-  file.read(start.data(), static_cast<std::streamsize>(start.size()));
-  if (!file || start != kHeader)
+  std::string header(100, '\0');
+  file.read(header.data(), static_cast<std::streamsize>(header.size()));
+  if (!file || std::string_view(header).substr(0, kHeader.size()) != kHeader)
     throw UnusableStore(fmt::format("store {}: not an SQLite database", path.string()));
+  // the header's big-endian fields (1.3.2, 1.3.4, 1.3.10): the page size (1: 65536), the
+  // database's size in pages, valid while the change counter it was written with is current
+  const auto field = [&header](std::size_t at, std::size_t bytes) {
+    std::uint64_t value = 0;
+    for (std::size_t i = 0; i < bytes; ++i)
+      value = (value << 8U) | static_cast<unsigned char>(header[at + i]);
+    return value;
+  };
+  const std::uint64_t page_size = field(16, 2) == 1 ? 65536 : field(16, 2);
+  const std::uint64_t pages = field(28, 4);
+  const bool pages_valid = field(92, 4) == field(24, 4);
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  // a file cut short (a copy interrupted, a full disk) is refused before a query reads past it
+  if (!error && pages_valid && pages > 0 && size < pages * page_size)
+    throw UnusableStore(fmt::format(
+        "store {}: the file is damaged: {} bytes where its header counts {} pages of {} "
+        "(`crashsweep store check` says more)",
+        path.string(), size, pages, page_size));
 }
 
 void Store::quick_check() const {
@@ -260,16 +283,25 @@ void Store::quick_check() const {
                     path_.string(), problems.front()));
 }
 
-void Store::add_missing_metric_columns() {
-  // a store made by an older build lacks the metrics added since: added, empty for its rows
-  std::set<std::string> present;
-  {
-    Statement columns(db_, "PRAGMA table_info(results)");
+void Store::add_missing_columns() {
+  // a store made by an older build lacks the columns added since: added, empty or zero for its
+  // rows
+  const auto columns_of = [this](const char* table) {
+    std::set<std::string> present;
+    Statement columns(db_, fmt::format("PRAGMA table_info({})", table).c_str());
     while (columns.step()) present.insert(columns.text(1));
-  }
+    return present;
+  };
+  const std::set<std::string> results = columns_of("results");
   for (const auto& column : study::kMetricColumns) {
-    if (!present.contains(column.name))
+    if (!results.contains(column.name))
       execute(fmt::format("ALTER TABLE results ADD COLUMN {} REAL", column.name).c_str());
+  }
+  const std::set<std::string> cases = columns_of("cases");
+  for (const char* column : {"lost_workers", "silences"}) {
+    if (!cases.contains(column))
+      execute(fmt::format("ALTER TABLE cases ADD COLUMN {} INTEGER NOT NULL DEFAULT 0", column)
+                  .c_str());
   }
 }
 
@@ -360,7 +392,7 @@ std::int64_t Store::backup(const std::filesystem::path& destination) const {
   copy = nullptr;
   // the copy must open and pass the quick check like any store
   try {
-    const Store check(destination, StoreOptions{.read_only = true});
+    const Store check(destination, StoreOptions{.read_only = true, .check_pages = true});
   } catch (const StoreError& refused) {
     fail(refused.what());
   }
@@ -451,6 +483,22 @@ void Store::mark_running(const std::vector<Handout>& handouts) {
   transaction.commit();
 }
 
+void Store::record_losses(const std::vector<CaseLosses>& losses) {
+  Transaction transaction(db_);
+  Statement update(db_,
+                   "UPDATE cases SET lost_workers = ?, silences = ? WHERE job_id = ? AND "
+                   "case_index = ? AND state != 'done'");
+  for (const CaseLosses& loss : losses) {
+    update.bind(1, loss.lost_workers)
+        .bind(2, loss.silences)
+        .bind(3, loss.job_id)
+        .bind(4, loss.case_index);
+    update.step();
+    update.reset();
+  }
+  transaction.commit();
+}
+
 std::size_t Store::record_outcomes(const std::vector<ResultRecord>& outcomes) {
   Transaction transaction(db_);
   Statement current(db_,
@@ -513,12 +561,13 @@ void Store::refresh_state(std::int64_t job_id) {
 
 std::vector<PendingCase> Store::pending_cases(std::int64_t job_id) const {
   Statement select(db_,
-                   "SELECT case_index, key, parameters_json, attempt FROM cases WHERE job_id = ? "
-                   "AND state != 'done' ORDER BY case_index");
+                   "SELECT case_index, key, parameters_json, attempt, lost_workers, silences FROM "
+                   "cases WHERE job_id = ? AND state != 'done' ORDER BY case_index");
   select.bind(1, job_id);
   std::vector<PendingCase> pending;
   while (select.step())
-    pending.push_back({select.integer(0), select.text(1), select.text(2), select.integer(3)});
+    pending.push_back({select.integer(0), select.text(1), select.text(2), select.integer(3),
+                       select.integer(4), select.integer(5)});
   return pending;
 }
 
@@ -591,6 +640,13 @@ std::vector<JobSummary> Store::jobs() const {
   std::vector<JobSummary> all;
   while (select.step()) all.push_back(summary_of(select));
   return all;
+}
+
+std::optional<JobSummary> Store::latest_job() const {
+  const std::string sql = std::string(kSummarySelect) + "WHERE j.id = (SELECT MAX(id) FROM jobs)";
+  Statement select(db_, sql.c_str());
+  if (!select.step()) return std::nullopt;
+  return summary_of(select);
 }
 
 std::string Store::spec_text(std::int64_t job_id) const {

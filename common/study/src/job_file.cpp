@@ -186,13 +186,34 @@ SampleDesign read_design(const TomlFields& fields, const toml::node& node,
   return design;
 }
 
+// `[limits]`: case_s, the longest a case may run on its worker (s of wall time, over 0)
+JobLimits read_limits(const TomlFields& fields, const toml::table& document) {
+  JobLimits limits;
+  const toml::node* node = document.get("limits");
+  if (node == nullptr) return limits;
+  const toml::table* table = node->as_table();
+  if (table == nullptr) fields.fail(*node, "", "limits", "expected a table");
+  fields.only(*table, {"case_s"}, "limits");
+  if (const toml::node* case_s = table->get("case_s"); case_s != nullptr) {
+    limits.case_s = fields.number(*case_s, "limits", "case_s");
+    if (*limits.case_s <= 0.0) fields.fail(*case_s, "limits", "case_s", "must be over 0 s");
+  }
+  return limits;
+}
+
 }  // namespace
+
+JobLimits parse_job_limits(const std::string& text, const std::string& origin) {
+  const TomlFields fields(origin);
+  return read_limits(fields, fields.parse_text(text));
+}
 
 Job parse_job(const std::string& text, const std::string& origin, const KnownNames& known) {
   const TomlFields fields(origin);
   const toml::table document = fields.parse_text(text);
-  fields.only(document, {"name", "scenario", "defaults", "sweep", "sample"}, "");
+  fields.only(document, {"name", "scenario", "defaults", "sweep", "sample", "limits"}, "");
   Job job;
+  job.limits = read_limits(fields, document);
   job.spec_text = text;
   job.name = fields.text(document, "name", "");
   if (job.name.empty()) fields.fail(document, "", "name", "must not be empty");

@@ -256,8 +256,15 @@ int main(int argc, char** argv) {
                         "loss)");
   run_command
       ->add_option("--max-attempts", run_options.max_attempts,
-                   "a case whose worker is lost on this many hand-outs ends failed")
+                   "a case whose worker is lost, or stops naming it, on this many hand-outs ends "
+                   "failed")
       ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  run_command
+      ->add_option("--max-case-s", run_options.max_case_s,
+                   "a case running longer than this many seconds on its worker fails (a job "
+                   "file's [limits] case_s wins); 0: no limit")
+      ->check(CLI::Range(0.0, 1e9))
       ->capture_default_str();
   add_service_options(run_command, run_options.service);
 

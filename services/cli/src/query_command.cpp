@@ -533,8 +533,7 @@ int print_from_store_job(const char* command, const std::filesystem::path& store
     const store::Store store(store_path, store::StoreOptions{.read_only = true});
     std::optional<store::JobSummary> job;
     if (job_name.empty()) {
-      const auto all = store.jobs();
-      if (!all.empty()) job = all.back();
+      job = store.latest_job();
     } else {
       job = store.job(job_name);
     }

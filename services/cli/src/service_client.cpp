@@ -82,7 +82,7 @@ bool ServiceClient::follow(const std::function<bool(const service::Progress&)>& 
     status_reader_.take([&](const void* sample) {
       if (finished) return;
       try {
-        finished = each(service::progress_from(sample, key_));
+        finished = each(service::progress_from(sample, key_, &status_replay_));
       } catch (const service::UnauthenticSample&) {
         // not from the pool's coordinator: a progress nobody may act on, dropped (and counted,
         // for the hint when no answer comes)

@@ -64,6 +64,9 @@ class ServiceClient {
   transport::Reader status_reader_;
   transport::Writer control_writer_;
   std::uint64_t dropped_ = 0;
+  // under a secret: a status replayed (one of a job the coordinator has since superseded) is
+  // refused; JobStatus's history is old by design, so there is no age limit
+  service::ReplayGuard status_replay_{service::ReplayGuard::Mode::kPerInstance};
   transport::WaitSet status_waitset_;
 };
 

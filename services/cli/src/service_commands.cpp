@@ -132,7 +132,9 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
   std::error_code no_size;
   if (std::filesystem::file_size(options.store, no_size) > 0 && !no_size) {
     try {
-      const store::Store check(options.store, store::StoreOptions{.read_only = true});
+      // every page, once: a damaged store is bad input here, before a pool is started on it
+      const store::Store check(options.store,
+                               store::StoreOptions{.read_only = true, .check_pages = true});
     } catch (const store::UnusableStore& error) {
       err << "crashsweep run: " << error.what() << '\n';
       return kExitInvalidInput;
@@ -146,7 +148,8 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
   std::optional<Progress> end;
   std::optional<std::string> died;  // what of the pool died under us
   try {
-    std::vector<std::string> coordinator{"--max-attempts", std::to_string(options.max_attempts)};
+    std::vector<std::string> coordinator{"--max-attempts", std::to_string(options.max_attempts),
+                                         "--max-case-s", fmt::format("{}", options.max_case_s)};
     if (options.durable) coordinator.emplace_back("--durable");
     // the file itself, checked above, is what every service reads ($CRASHSWEEP_SECRET_FILE is
     // theirs as it is ours)

@@ -28,6 +28,7 @@ struct RunOptions {
   double max_wall_s = 0.0;          ///< cancel the job past this wall time, s (0: no limit)
   bool durable = false;             ///< the coordinator commits with synchronous=FULL
   std::uint32_t max_attempts = 3;   ///< the coordinator's --max-attempts
+  double max_case_s = 0.0;          ///< the coordinator's --max-case-s
   ServiceOptions service;
 };
 

@@ -16,7 +16,7 @@ int run_store_check(const std::filesystem::path& path, std::ostream& out, std::o
     return kExitInvalidInput;
   }
   try {
-    const store::Store store(path, store::StoreOptions{.read_only = true});
+    const store::Store store(path, store::StoreOptions{.read_only = true, .check_pages = true});
     const store::StoreCheck found = store.check();
     if (found.problems.empty()) {
       out << fmt::format(
@@ -48,7 +48,7 @@ int run_store_backup(const std::filesystem::path& path, const std::filesystem::p
     return kExitInvalidInput;
   }
   try {
-    const store::Store store(path, store::StoreOptions{.read_only = true});
+    const store::Store store(path, store::StoreOptions{.read_only = true, .check_pages = true});
     const std::int64_t pages = store.backup(destination);
     out << fmt::format("{} -> {}: {} pages copied, the copy checked\n", path.string(),
                        destination.string(), pages);

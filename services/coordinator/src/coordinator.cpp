@@ -27,6 +27,7 @@ SchedulerOptions scheduler_options(const CoordinatorOptions& options, std::strin
   SchedulerOptions scheduler;
   scheduler.lease_s = options.lease_s;
   scheduler.max_attempts = options.max_attempts;
+  scheduler.max_case_s = options.max_case_s;
   scheduler.model_version = std::move(model_version);
   return scheduler;
 }
@@ -99,7 +100,10 @@ void Coordinator::resume_unfinished() {
     const auto pending = store_.pending_cases(summary.id);
     spdlog::info("resuming job {} ({}): {} of {} cases to run", summary.name, summary.id,
                  pending.size(), summary.cases);
-    scheduler_.job_submitted(summary, pending, "", Clock::now());
+    // its limits as its file gave them (the file was checked when it was accepted)
+    const study::JobLimits limits =
+        study::parse_job_limits(store_.spec_text(summary.id), summary.name);
+    scheduler_.job_submitted(summary, pending, "", Clock::now(), limits);
   }
 }
 
@@ -107,7 +111,7 @@ void Coordinator::take_submissions() {
   std::vector<service::Submission> submissions;
   submit_reader_.take([&](const void* sample) {
     try {
-      submissions.push_back(service::submission_from(sample, options_.key));
+      submissions.push_back(service::submission_from(sample, options_.key, &submit_replay_));
     } catch (const service::UnauthenticSample& error) {
       // not from the pool: never parsed, never answered (an answer would tell the sender a job
       // of that name exists)
@@ -143,7 +147,7 @@ void Coordinator::take_submissions() {
             "job {}: {} case(s) have results in the store from another model version; none of "
             "them is reused (the model changed)",
             summary.name, summary.other_model_results);
-      scheduler_.job_submitted(summary, pending, submission.id, Clock::now());
+      scheduler_.job_submitted(summary, pending, submission.id, Clock::now(), parsed.limits);
     } catch (const datafile::DataFileError& error) {
       reject(error.what());
     } catch (const std::invalid_argument& error) {
@@ -164,7 +168,7 @@ void Coordinator::take_worker_status() {
     }
     service::WorkerInfo status;
     try {
-      status = service::worker_from(sample, options_.key);
+      status = service::worker_from(sample, options_.key, &worker_replay_);
     } catch (const service::UnauthenticSample& error) {
       // a worker without the secret gets no cases: it is never seen
       drops_.dropped(
@@ -172,7 +176,7 @@ void Coordinator::take_worker_status() {
           Clock::now());
       return;
     }
-    if (scheduler_.worker_seen(status)) {
+    if (scheduler_.worker_seen(status, Clock::now())) {
       // a writer in the worker's own partition: its cases reach it and no other worker
       assignment_writers_.erase(status.id);
       const auto [writer, added] = assignment_writers_.try_emplace(
@@ -199,7 +203,7 @@ void Coordinator::check_reachable() {
 void Coordinator::take_results() {
   result_reader_.take([&](const void* sample) {
     try {
-      scheduler_.result(service::result_from(sample, options_.key));
+      scheduler_.result(service::result_from(sample, options_.key, &result_replay_));
     } catch (const service::UnauthenticSample& error) {
       // a forged result: never stored; the case's own worker still reports it
       drops_.dropped(error.what(), Clock::now());
@@ -214,7 +218,7 @@ void Coordinator::take_controls() {
   std::vector<service::Control> controls;
   control_reader_.take([&](const void* sample) {
     try {
-      controls.push_back(service::control_from(sample, options_.key));
+      controls.push_back(service::control_from(sample, options_.key, &control_replay_));
     } catch (const service::UnauthenticSample& error) {
       drops_.dropped(error.what(), Clock::now());
     }
@@ -235,21 +239,16 @@ bool Coordinator::apply(Decisions decisions) {
   std::move(decisions.records.begin(), decisions.records.end(), std::back_inserter(held_results_));
   held_cancels_.insert(held_cancels_.end(), decisions.cancelled_jobs.begin(),
                        decisions.cancelled_jobs.end());
+  held_losses_.insert(held_losses_.end(), decisions.losses.begin(), decisions.losses.end());
+  // a stop needs no store: it only frees a worker's slot
+  for (const auto& stop : decisions.stops) write_assignment(stop);
   const bool was_faulty = store_fault_.has_value();
   // hand-outs are in the store before their assignments are on the wire
   const bool stored =
       (!store_fault_ || Clock::now() >= retry_at_) && write_store(decisions.handouts);
   if (!stored && !decisions.handouts.empty()) scheduler_.take_back(decisions.handouts);
   if (stored) {
-    for (const auto& assignment : decisions.assignments) {
-      const auto writer = assignment_writers_.find(assignment.worker);
-      if (writer == assignment_writers_.end()) {
-        spdlog::error("no assignment writer for worker {}; its lease re-assigns case {} of {}",
-                      assignment.worker, assignment.case_index, assignment.job);
-        continue;
-      }
-      service::write(writer->second, assignment, options_.key);
-    }
+    for (const auto& assignment : decisions.assignments) write_assignment(assignment);
   }
   for (auto& progress : decisions.progress) {
     // a job's end waits for its results to be in the store; until then it is running, held
@@ -270,10 +269,26 @@ bool Coordinator::apply(Decisions decisions) {
   return was_faulty && stored;
 }
 
+void Coordinator::write_assignment(const service::Assignment& assignment) {
+  const auto writer = assignment_writers_.find(assignment.worker);
+  if (writer == assignment_writers_.end()) {
+    if (assignment.stop)
+      spdlog::info("no assignment writer for worker {}: case {} of {} is not stopped there",
+                   assignment.worker, assignment.case_index, assignment.job);
+    else
+      spdlog::error("no assignment writer for worker {}; its lease re-assigns case {} of {}",
+                    assignment.worker, assignment.case_index, assignment.job);
+    return;
+  }
+  service::write(writer->second, assignment, options_.key);
+}
+
 bool Coordinator::write_store(const std::vector<store::Handout>& handouts) {
   try {
     if (!held_results_.empty()) store_.record_outcomes(held_results_);
     held_results_.clear();
+    if (!held_losses_.empty()) store_.record_losses(held_losses_);
+    held_losses_.clear();
     for (const std::int64_t job_id : held_cancels_) store_.cancel(job_id);
     held_cancels_.clear();
     if (!handouts.empty()) store_.mark_running(handouts);

@@ -18,8 +18,9 @@ namespace crashsweep::coordinator {
 struct CoordinatorOptions {
   dds_domainid_t domain = 0;
   std::filesystem::path store = "crashsweep.db";
-  double lease_s = 60.0;           ///< a case not reported within this is assigned again
+  double lease_s = 60.0;           ///< SchedulerOptions::lease_s
   std::uint32_t max_attempts = 3;  ///< SchedulerOptions::max_attempts
+  double max_case_s = 0.0;         ///< SchedulerOptions::max_case_s
   bool durable = false;            ///< store::StoreOptions::durable
   service::PoolKey key;            ///< the pool's secret: tags what it writes, checks what it reads
 };
@@ -58,6 +59,7 @@ class Coordinator {
   bool apply(Decisions decisions);
   /// Writes what is held and `handouts` to the store; false (and the fault entered, the
   /// hand-outs taken back) if the store refused.
+  void write_assignment(const service::Assignment& assignment);
   bool write_store(const std::vector<store::Handout>& handouts);
   void enter_store_fault(const std::string& error);
 
@@ -85,10 +87,16 @@ class Coordinator {
   /// While the store refuses writes (a full disk): the results and cancels not yet stored, the
   /// end of the jobs they finish (published once they are stored), and when to try again.
   std::vector<store::ResultRecord> held_results_;
+  std::vector<store::CaseLosses> held_losses_;
   std::vector<std::int64_t> held_cancels_;
   std::vector<service::Progress> held_endings_;
   std::optional<std::string> store_fault_;
   DropLog drops_;  // samples without a valid tag, said without flooding the log
+  // under a secret, what each reader has taken: a captured sample replayed is refused
+  service::ReplayGuard submit_replay_;
+  service::ReplayGuard worker_replay_;
+  service::ReplayGuard result_replay_;
+  service::ReplayGuard control_replay_;
   Clock::time_point retry_at_{};
   Clock::duration backoff_{};
 };

@@ -11,14 +11,20 @@ int main(int argc, char** argv) {
   crashsweep::coordinator::CoordinatorOptions options;
   app.add_option("--store", options.store, "SQLite summary store")->capture_default_str();
   app.add_option("--lease-s", options.lease_s,
-                 "a case not reported within this many seconds is assigned again")
+                 "a case its worker has not named for this many seconds is assigned again")
       ->check(CLI::Range(0.1, 86400.0))
       ->capture_default_str();
   app.add_flag("--durable", options.durable,
                "commit with synchronous=FULL: no commit lost to a power loss (slower)");
   app.add_option("--max-attempts", options.max_attempts,
-                 "a case whose worker is lost on this many hand-outs ends failed")
+                 "a case whose worker is lost, or stops naming it, on this many hand-outs ends "
+                 "failed")
       ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app.add_option("--max-case-s", options.max_case_s,
+                 "a case running longer than this many seconds on its worker fails (a job "
+                 "file's [limits] case_s wins); 0: no limit")
+      ->check(CLI::Range(0.0, 1e9))
       ->capture_default_str();
   return crashsweep::service::run_service(
       "coordinator", app, argc, argv,

@@ -16,7 +16,8 @@ Scheduler::Scheduler(SchedulerOptions options) : options_(std::move(options)) {}
 
 void Scheduler::job_submitted(const store::JobSummary& summary,
                               const std::vector<store::PendingCase>& pending,
-                              const std::string& submission, Clock::time_point now) {
+                              const std::string& submission, Clock::time_point now,
+                              const study::JobLimits& limits) {
   now_ = now;
   if (const auto active = jobs_.find(summary.name); active != jobs_.end()) {
     active->second.submission = submission;
@@ -29,6 +30,7 @@ void Scheduler::job_submitted(const store::JobSummary& summary,
   job.name = summary.name;
   job.scenario = summary.scenario;
   job.submission = submission;
+  job.case_s = limits.case_s.value_or(options_.max_case_s);
   job.total = static_cast<std::uint32_t>(summary.cases);
   job.done = static_cast<std::uint32_t>(summary.done);
   job.failed = static_cast<std::uint32_t>(summary.failed);
@@ -39,6 +41,8 @@ void Scheduler::job_submitted(const store::JobSummary& summary,
     entry.parameters = store::parse_parameters(one.parameters_json);
     entry.key = one.key;
     entry.attempt = static_cast<std::uint32_t>(one.attempt);
+    entry.lost_workers = static_cast<std::uint32_t>(one.lost_workers);
+    entry.silences = static_cast<std::uint32_t>(one.silences);
     job.cases.emplace(one.case_index, std::move(entry));
     job.queue.push_back(one.case_index);
   }
@@ -54,7 +58,7 @@ void Scheduler::job_submitted(const store::JobSummary& summary,
   job_order_.push_back(job.name);
 }
 
-bool Scheduler::worker_seen(const service::WorkerInfo& info) {
+bool Scheduler::worker_seen(const service::WorkerInfo& info, Clock::time_point now) {
   auto [entry, added] = workers_.try_emplace(info.id);
   KnownWorker& worker = entry->second;
   const bool back = added || !worker.alive;
@@ -66,10 +70,89 @@ bool Scheduler::worker_seen(const service::WorkerInfo& info) {
       spdlog::info("worker {} joined with {} slot(s)", info.id, info.slots);
     worker.in_flight = 0;
     worker.reachable = false;
+    worker.stopping.clear();
   }
   worker.alive = true;
+  worker.silent = false;
   worker.info = info;
+  hold(worker, now);
   return back;
+}
+
+Clock::duration Scheduler::lease() const {
+  return std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(options_.lease_s));
+}
+
+std::string Scheduler::stop_reason(const service::HeldCase& held) const {
+  const auto active = jobs_.find(held.job);
+  if (active == jobs_.end()) return "its job is not running here";
+  if (!active->second.cases.contains(static_cast<std::int64_t>(held.case_index)))
+    return "the case has its result";
+  return "it was handed out again";
+}
+
+void Scheduler::hold(KnownWorker& worker, Clock::time_point now) {
+  const std::string& id = worker.info.id;
+  // written before a result this worker sent later (the two travel apart): it may still name
+  // that case; what it names is judged by its next status
+  const bool stale = worker.info.stamp.origin == worker.last_result.origin &&
+                     worker.info.stamp.sequence < worker.last_result.sequence;
+  std::set<StopKey> still_stopping;
+  for (const service::HeldCase& held : worker.info.cases) {
+    const auto active = jobs_.find(held.job);
+    if (active != jobs_.end()) {
+      ActiveJob& job = active->second;
+      const auto index = static_cast<std::int64_t>(held.case_index);
+      const auto flight = job.flights.find(index);
+      if (flight != job.flights.end() && flight->second.worker == id &&
+          flight->second.attempt == held.attempt) {
+        // its worker is on it: the lease runs from now
+        flight->second.deadline = now + lease();
+        continue;
+      }
+      const auto entry = job.cases.find(index);
+      const auto queued = std::find(job.queue.begin(), job.queue.end(), index);
+      if (flight == job.flights.end() && entry != job.cases.end() &&
+          entry->second.attempt == held.attempt && queued != job.queue.end() && candidate(worker)) {
+        // its latest attempt, handed out before a restart (or before a silence here) and held by
+        // the worker it went to: taken back as that worker's, not run twice
+        job.queue.erase(queued);
+        job.flights[index] = Flight{id, held.attempt, now + lease(), handed_out_++};
+        ++worker.in_flight;
+        job.changed = true;
+        spdlog::info("job {} case {} (attempt {}) is held by {}: taken as running there", job.name,
+                     index, held.attempt, id);
+        continue;
+      }
+    }
+    // an attempt that is not this worker's (any more): superseded, or of a job cancelled or
+    // finished; it is not to burn a slot there
+    StopKey key{held.job, held.case_index, held.attempt};
+    if (stale) {
+      if (worker.stopping.contains(key)) still_stopping.insert(std::move(key));
+      continue;
+    }
+    if (!worker.stopping.contains(key))
+      stop_attempt(id, held.job, held.case_index, held.attempt, stop_reason(held));
+    still_stopping.insert(std::move(key));
+  }
+  worker.stopping = std::move(still_stopping);
+}
+
+void Scheduler::stop_attempt(const std::string& worker, const std::string& job,
+                             std::uint32_t case_index, std::uint32_t attempt,
+                             const std::string& reason) {
+  spdlog::info("job {} case {} (attempt {}) on {}: told to stop ({})", job, case_index, attempt,
+               worker, reason);
+  service::Assignment stop;
+  stop.job = job;
+  stop.case_index = case_index;
+  stop.worker = worker;
+  stop.attempt = attempt;
+  stop.stop = true;
+  stop.reason = reason;
+  decisions_.stops.push_back(std::move(stop));
 }
 
 void Scheduler::worker_reachable(const std::string& id) {
@@ -101,7 +184,7 @@ void Scheduler::worker_lost(const std::string& id, const char* why) {
     }
     // pushed to the front in reverse, so they go out again in case order
     for (auto it = theirs.rbegin(); it != theirs.rend(); ++it)
-      requeue(job, it->first, why, it->second);
+      requeue(job, it->first, why, it->second ? Loss::kWorker : Loss::kNone);
     requeued += theirs.size();
   }
   found->second.in_flight = 0;
@@ -114,23 +197,35 @@ void Scheduler::release(const std::string& id) {
     --worker->second.in_flight;
 }
 
-void Scheduler::requeue(ActiveJob& job, std::int64_t case_index, const char* why,
-                        bool worker_lost) {
+std::string Scheduler::failure_message(const CaseEntry& entry) const {
+  const std::string silent =
+      fmt::format("no word from its worker for {:g} s, {} times", options_.lease_s, entry.silences);
+  if (entry.silences == 0)
+    return fmt::format("lost {} workers while running this case", entry.lost_workers);
+  if (entry.lost_workers == 0) return silent;
+  return fmt::format("lost {} workers while running this case and had {}", entry.lost_workers,
+                     silent);
+}
+
+void Scheduler::requeue(ActiveJob& job, std::int64_t case_index, const std::string& why,
+                        Loss loss) {
   const auto flight = job.flights.find(case_index);
   if (flight == job.flights.end()) return;
   release(flight->second.worker);
   job.changed = true;
   CaseEntry& entry = job.cases.at(case_index);
-  if (worker_lost) ++entry.losses;
-  // a case that loses worker after worker is likely what kills them: it ends failed
-  if (entry.losses >= options_.max_attempts) {
+  if (loss == Loss::kWorker) ++entry.lost_workers;
+  if (loss == Loss::kSilence) ++entry.silences;
+  // a case that loses worker after worker (or hangs them) is likely what kills them: it ends
+  // failed
+  if (entry.lost_workers + entry.silences >= options_.max_attempts) {
     store::ResultRecord record;
     record.job_id = job.id;
     record.case_index = case_index;
     record.attempt = flight->second.attempt;
     record.worker = flight->second.worker;
     record.outcome.status = study::CaseStatus::kFailed;
-    record.outcome.message = fmt::format("lost {} workers while running this case", entry.losses);
+    record.outcome.message = failure_message(entry);
     spdlog::error("job {} case {} failed: {} (the last {}: {})", job.name, case_index,
                   record.outcome.message, flight->second.worker, why);
     job.flights.erase(flight);
@@ -142,6 +237,9 @@ void Scheduler::requeue(ActiveJob& job, std::int64_t case_index, const char* why
   }
   spdlog::info("job {} case {} (attempt {} on {}) re-queued: {}", job.name, case_index,
                flight->second.attempt, flight->second.worker, why);
+  // the count survives a restart of the coordinator
+  if (loss != Loss::kNone)
+    decisions_.losses.push_back({job.id, case_index, entry.lost_workers, entry.silences});
   job.flights.erase(flight);
   // ahead of the rest: it has waited longest
   job.queue.push_front(case_index);
@@ -149,6 +247,11 @@ void Scheduler::requeue(ActiveJob& job, std::int64_t case_index, const char* why
 }
 
 void Scheduler::result(service::Result result) {
+  if (const auto worker = workers_.find(result.worker); worker != workers_.end()) {
+    Stamp& last = worker->second.last_result;
+    if (last.origin != result.stamp.origin || last.sequence < result.stamp.sequence)
+      last = result.stamp;
+  }
   const auto found = jobs_.find(result.job);
   if (found == jobs_.end()) return;  // a job finished or cancelled already
   ActiveJob& job = found->second;
@@ -184,7 +287,14 @@ void Scheduler::cancel(const store::JobSummary& summary) {
   const auto found = jobs_.find(summary.name);
   if (found == jobs_.end()) return;
   ActiveJob& job = found->second;
-  for (const auto& [index, flight] : job.flights) release(flight.worker);
+  for (const auto& [index, flight] : job.flights) {
+    release(flight.worker);
+    // running or queued there: the slot is freed at the case's next step
+    stop_attempt(flight.worker, job.name, static_cast<std::uint32_t>(index), flight.attempt,
+                 "its job was cancelled");
+    if (const auto worker = workers_.find(flight.worker); worker != workers_.end())
+      worker->second.stopping.insert({job.name, static_cast<std::uint32_t>(index), flight.attempt});
+  }
   spdlog::info("job {} cancelled: {} case(s) not run", job.name, job.cases.size());
   publish(job, service::JobState::kCancelled,
           fmt::format("cancelled with {} case(s) not run", job.cases.size()), now_);
@@ -242,8 +352,16 @@ void Scheduler::expire_leases(Clock::time_point now) {
     for (const auto& [index, flight] : job.flights) {
       if (flight.deadline < now) expired.push_back(index);
     }
-    for (auto index = expired.rbegin(); index != expired.rend(); ++index)
-      requeue(job, *index, "lease expired", false);
+    // the worker, alive or not yet known lost, no longer names the case: it counts, as a
+    // case that hangs its worker must end some time
+    for (auto index = expired.rbegin(); index != expired.rend(); ++index) {
+      // a worker silent about its cases gets no more until it speaks again
+      if (const auto worker = workers_.find(job.flights.at(*index).worker);
+          worker != workers_.end())
+        worker->second.silent = true;
+      requeue(job, *index, fmt::format("no word from its worker for {:g} s", options_.lease_s),
+              Loss::kSilence);
+    }
   }
 }
 
@@ -300,11 +418,9 @@ void Scheduler::take_back(const std::vector<store::Handout>& handouts) {
 void Scheduler::assign(Clock::time_point now) {
   // results that cannot be stored are held: no more cases go out until they are
   if (store_fault_) return;
-  const auto lease =
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.lease_s));
   std::vector<KnownWorker*> eligible;
   for (auto& [id, worker] : workers_) {
-    if (candidate(worker) && worker.reachable) eligible.push_back(&worker);
+    if (candidate(worker) && worker.reachable && !worker.silent) eligible.push_back(&worker);
   }
   // one case per worker per round, so a sweep spreads evenly; each worker holds its slots and one
   // case more, so a slot never waits for the round trip to the coordinator
@@ -318,7 +434,7 @@ void Scheduler::assign(Clock::time_point now) {
       job->queue.pop_front();
       CaseEntry& entry = job->cases.at(index);
       ++entry.attempt;
-      job->flights[index] = Flight{worker->info.id, entry.attempt, now + lease, handed_out_++};
+      job->flights[index] = Flight{worker->info.id, entry.attempt, now + lease(), handed_out_++};
       ++worker->in_flight;
       job->changed = true;
       decisions_.handouts.push_back({job->id, index, worker->info.id, entry.attempt});
@@ -330,6 +446,7 @@ void Scheduler::assign(Clock::time_point now) {
       assignment.scenario = job->scenario;
       assignment.case_key = entry.key;
       assignment.lease_s = options_.lease_s;
+      assignment.max_case_s = job->case_s;
       assignment.parameters = entry.parameters;
       decisions_.assignments.push_back(std::move(assignment));
       handed = true;

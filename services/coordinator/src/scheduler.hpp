@@ -5,7 +5,9 @@
 #include <deque>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <crashsweep/service/messages.hpp>
@@ -16,13 +18,19 @@ namespace crashsweep::coordinator {
 using Clock = std::chrono::steady_clock;
 
 struct SchedulerOptions {
-  double lease_s = 60.0;  ///< a case not reported within this is handed out again
-  /// A case whose worker is lost (its liveliness gone) this many times ends failed ("lost N
-  /// workers while running this case") instead of going out again: a poison case that kills
-  /// every worker that takes it does not take the whole pool down. A lease running out is no
-  /// loss (the worker may only be slow) and does not count; the count starts again when a
-  /// coordinator restarts.
+  /// A case its worker has not reported holding for this long is handed out again. A worker
+  /// names the cases it holds in every WorkerStatus and announces often enough while it holds
+  /// any: a case slower than its lease keeps it.
+  double lease_s = 60.0;
+  /// A case lost this many times ends failed instead of going out again: its worker lost (its
+  /// liveliness gone) while running it ("lost N workers while running this case"), or its
+  /// worker alive but no longer reporting it ("no word from its worker for L s, N times"). A
+  /// poison case that kills or hangs every worker that takes it does not take the whole pool
+  /// down. The counts are kept in the store: a restarted coordinator goes on counting.
   std::uint32_t max_attempts = 3;
+  /// The longest a case may run on its worker, s of wall time, unless its job file sets
+  /// `[limits] case_s`; 0: no limit.
+  double max_case_s = 0.0;
   std::string model_version;  ///< only workers of this version get cases
   /// How often a running job's progress goes out at most.
   Clock::duration progress_interval = std::chrono::milliseconds(250);
@@ -36,19 +44,27 @@ struct Decisions {
   std::vector<std::int64_t> cancelled_jobs;      ///< store job ids
   std::vector<store::Handout> handouts;          ///< one per assignment, in the same order
   std::vector<service::Assignment> assignments;  ///< each for its named worker
+  /// Attempts a worker is to stop (Assignment::stop): superseded, or of a job cancelled or no
+  /// longer active here. Written whatever the store's state.
+  std::vector<service::Assignment> stops;
+  /// Cases' loss counts to store (with the records, before the hand-outs).
+  std::vector<store::CaseLosses> losses;
   std::vector<service::Progress> progress;
   [[nodiscard]] bool empty() const {
-    return records.empty() && cancelled_jobs.empty() && handouts.empty() && progress.empty();
+    return records.empty() && cancelled_jobs.empty() && handouts.empty() && progress.empty() &&
+           stops.empty() && losses.empty();
   }
 };
 
 /// The coordinator's decisions without DDS or SQL: events go in (a job submitted, a worker seen,
 /// reachable or lost, a result, a cancel) and tick(now) gives out what to do (leases checked,
 /// cases handed out, progress). The clock is the caller's. Cases go out one per worker per round
-/// and round-robin between jobs, each worker holding its slots and one case more; a case whose
-/// worker is lost or whose lease runs out goes back to the head of its job's queue with its
-/// attempt counted, until its max_attempts-th loss fails it; a result is taken only from the
-/// attempt and worker it was handed to.
+/// and round-robin between jobs, each worker holding its slots and one case more. Every status
+/// of a worker renews the leases of the cases it names; a case whose worker is lost, or that its
+/// worker stops naming for a lease, goes back to the head of its job's queue with the loss
+/// counted, until its max_attempts-th loss fails it; a worker that names an attempt which is
+/// not (any more) its own is told to stop it; a result is taken only from the attempt and worker
+/// it was handed to.
 class Scheduler {
  public:
   explicit Scheduler(SchedulerOptions options);
@@ -56,13 +72,18 @@ class Scheduler {
   /// A job accepted into the store (or found there at start, `submission` empty): its counts
   /// and the cases still to run. A job already active takes the new submission id only. A job
   /// with nothing to run completes at once.
+  /// `limits`: the job file's `[limits]` (its case_s wins over SchedulerOptions::max_case_s).
   void job_submitted(const store::JobSummary& job, const std::vector<store::PendingCase>& pending,
-                     const std::string& submission, Clock::time_point now);
+                     const std::string& submission, Clock::time_point now,
+                     const study::JobLimits& limits = {});
 
-  /// A worker announced itself (its id, slots and model version). A worker seen for the first
-  /// time, or again after it was lost, starts with nothing in flight and unreachable.
-  /// Returns true if it is new or back.
-  bool worker_seen(const service::WorkerInfo& info);
+  /// A worker announced itself (its id, slots, model version and the cases it holds) at `now`.
+  /// A worker seen for the first time, or again after it was lost, starts with nothing in
+  /// flight and unreachable. The cases it names: those handed to it renew their lease; one it
+  /// still holds from before a coordinator restart (its latest attempt, waiting here) is taken
+  /// as handed to it; any other is to be stopped there (Decisions::stops, once each). Returns
+  /// true if it is new or back.
+  bool worker_seen(const service::WorkerInfo& info, Clock::time_point now);
 
   /// The worker's assignment reader is matched: cases may be written to it now.
   void worker_reachable(const std::string& id);
@@ -75,7 +96,8 @@ class Scheduler {
   void result(service::Result result);
 
   /// Cancels the job (by its stored summary): the store is told to cancel it, and, if it is
-  /// active here, its cases are dropped and it is published cancelled.
+  /// active here, its cases are dropped, the workers holding them told to stop them, and it is
+  /// published cancelled.
   void cancel(const store::JobSummary& job);
 
   /// The store cannot be written (`reason` says why, and what is held), or can again (nothing):
@@ -126,14 +148,16 @@ class Scheduler {
   struct CaseEntry {
     study::CaseParameters parameters;
     std::string key;
-    std::uint32_t attempt = 0;  // hand-outs so far
-    std::uint32_t losses = 0;   // hand-outs whose worker was lost (here, since the start)
+    std::uint32_t attempt = 0;       // hand-outs so far
+    std::uint32_t lost_workers = 0;  // hand-outs whose worker was lost (kept in the store)
+    std::uint32_t silences = 0;      // hand-outs its worker stopped reporting (kept too)
   };
   struct ActiveJob {
     std::int64_t id = 0;
     std::string name;
     std::string scenario;
     std::string submission;
+    double case_s = 0.0;                      // the time limit of each case, 0: none
     std::map<std::int64_t, CaseEntry> cases;  // the unfinished ones
     std::deque<std::int64_t> queue;           // waiting for a worker
     std::map<std::int64_t, Flight> flights;   // handed out
@@ -148,11 +172,26 @@ class Scheduler {
     Clock::time_point published;
     bool changed = true;
   };
+  using Stamp = service::Stamp;
+  /// An attempt a worker was told to stop: job, case, attempt.
+  using StopKey = std::tuple<std::string, std::uint32_t, std::uint32_t>;
   struct KnownWorker {
     service::WorkerInfo info;
     bool reachable = false;
     bool alive = true;
     std::uint32_t in_flight = 0;
+    std::set<StopKey> stopping;  ///< told to stop, and still named by it
+    /// One of its leases ran out since it last spoke: it gets no case until it speaks again.
+    bool silent = false;
+    /// The stamp of the latest result taken from it: a status it wrote before that result may
+    /// still name the case, and is no reason to stop anything.
+    Stamp last_result;
+  };
+  /// How a hand-out ended without a result.
+  enum class Loss {
+    kNone,     ///< not counted: it only waited in the worker's queue, or was never sent
+    kWorker,   ///< its worker was lost while running it
+    kSilence,  ///< its worker, alive, stopped reporting it for a lease
   };
 
   void expire_leases(Clock::time_point now);
@@ -161,9 +200,16 @@ class Scheduler {
   void publish_progress(Clock::time_point now);
   void publish(const ActiveJob& job, service::JobState state, const std::string& message,
                Clock::time_point now);
-  /// Puts a handed-out case back at the head of its queue; `worker_lost`: its worker is gone
-  /// (counted against max_attempts), not only late.
-  void requeue(ActiveJob& job, std::int64_t case_index, const char* why, bool worker_lost);
+  /// Puts a handed-out case back at the head of its queue, the loss counted (against
+  /// max_attempts, and stored) unless kNone.
+  void requeue(ActiveJob& job, std::int64_t case_index, const std::string& why, Loss loss);
+  /// The cases a worker names in a status: leases renewed, hand-outs adopted, stops sent.
+  void hold(KnownWorker& worker, Clock::time_point now);
+  void stop_attempt(const std::string& worker, const std::string& job, std::uint32_t case_index,
+                    std::uint32_t attempt, const std::string& reason);
+  [[nodiscard]] Clock::duration lease() const;
+  [[nodiscard]] std::string stop_reason(const service::HeldCase& held) const;
+  [[nodiscard]] std::string failure_message(const CaseEntry& entry) const;
   void release(const std::string& worker);
   [[nodiscard]] bool candidate(const KnownWorker& worker) const;
   ActiveJob* next_job();

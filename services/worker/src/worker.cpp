@@ -16,7 +16,9 @@ namespace {
 
 using transport::Channel;
 
+// idle, now and then; holding cases, four times a lease (and at most this often)
 constexpr auto kReannounce = std::chrono::seconds(5);
+constexpr auto kFastestAnnounce = std::chrono::milliseconds(20);
 
 // waitset tokens
 constexpr dds_attach_t kAssignments = 1;
@@ -66,9 +68,29 @@ Worker::~Worker() {
 
 void Worker::announce() {
   // with mutex_ held: the free slots are those neither running nor spoken for by the queue
-  const auto busy = static_cast<std::uint32_t>(running_ + queue_.size());
+  const auto busy = static_cast<std::uint32_t>(running_.size() + queue_.size());
   info_.free_slots = busy >= info_.slots ? 0 : info_.slots - busy;
+  // the cases held: what keeps their leases alive at the coordinator
+  info_.cases.clear();
+  for (const Running& running : running_)
+    info_.cases.push_back(
+        {running.assignment.job, running.assignment.case_index, running.assignment.attempt, true});
+  for (const service::Assignment& queued : queue_)
+    info_.cases.push_back({queued.job, queued.case_index, queued.attempt, false});
   service::write(status_writer_, info_, key_);
+}
+
+std::chrono::steady_clock::duration Worker::announce_interval() const {
+  std::chrono::steady_clock::duration interval = kReannounce;
+  const auto quarter_lease = [](const service::Assignment& assignment) {
+    return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(assignment.lease_s / 4.0));
+  };
+  for (const Running& running : running_)
+    interval = std::min(interval, quarter_lease(running.assignment));
+  for (const service::Assignment& queued : queue_)
+    interval = std::min(interval, quarter_lease(queued));
+  return std::max<std::chrono::steady_clock::duration>(interval, kFastestAnnounce);
 }
 
 void Worker::run(service::StopRequest& stop) {
@@ -78,14 +100,19 @@ void Worker::run(service::StopRequest& stop) {
   auto announced = std::chrono::steady_clock::now();
   while (!stop.requested()) {
     // asleep until an assignment, the stop guard or the next announcement is due
-    const auto due = announced + kReannounce - std::chrono::steady_clock::now();
+    std::chrono::steady_clock::duration interval{};
+    {
+      const std::lock_guard lock(mutex_);
+      interval = announce_interval();
+    }
+    const auto due = announced + interval - std::chrono::steady_clock::now();
     const auto ready = waitset_.wait(std::max<dds_duration_t>(
         0, std::chrono::duration_cast<std::chrono::nanoseconds>(due).count()));
     if (std::find(ready.begin(), ready.end(), kAssignments) != ready.end()) take_assignments();
     // now and then, even idle: a coordinator that lost this worker (frozen, a network cut, a
-    // restart) sees it alive again
-    if (std::chrono::steady_clock::now() - announced >= kReannounce) {
-      const std::lock_guard lock(mutex_);
+    // restart) sees it alive again; while it holds cases, often enough to keep their leases
+    const std::lock_guard lock(mutex_);
+    if (std::chrono::steady_clock::now() - announced >= announce_interval()) {
       announce();
       announced = std::chrono::steady_clock::now();
     }
@@ -101,10 +128,16 @@ void Worker::take_assignments() {
     ++received_;
     service::Assignment assignment;
     try {
-      assignment = service::assignment_from(sample, key_);
+      assignment = service::assignment_from(sample, key_, &replay_);
     } catch (const service::UnauthenticSample& error) {
-      // not from the pool's coordinator: never run
+      // not from the pool's coordinator, or a replay of what it once wrote: never run
       spdlog::warn("worker {}: dropped: {}", info_.id, error.what());
+      ++not_mine_;
+      return;
+    } catch (const std::invalid_argument& error) {
+      // another build's sample: never run as something it is not
+      spdlog::error("worker {}: an assignment that cannot be read was dropped: {}", info_.id,
+                    error.what());
       ++not_mine_;
       return;
     }
@@ -118,6 +151,10 @@ void Worker::take_assignments() {
   {
     const std::lock_guard lock(mutex_);
     for (auto& assignment : mine) {
+      if (assignment.stop) {
+        stop_attempt(assignment);
+        continue;
+      }
       // a newer attempt of a queued case (a restarted coordinator) replaces the older one
       std::erase_if(queue_, [&](const service::Assignment& queued) {
         return queued.job == assignment.job && queued.case_index == assignment.case_index;
@@ -129,22 +166,45 @@ void Worker::take_assignments() {
   work_ready_.notify_all();
 }
 
+void Worker::stop_attempt(const service::Assignment& stop) {
+  const auto same = [&](const service::Assignment& held) {
+    return held.job == stop.job && held.case_index == stop.case_index &&
+           held.attempt == stop.attempt;
+  };
+  if (std::erase_if(queue_, same) > 0) {
+    spdlog::info("worker {}: {} case {} (attempt {}) dropped from the queue: {}", info_.id,
+                 stop.job, stop.case_index, stop.attempt, stop.reason);
+    return;
+  }
+  for (Running& running : running_) {
+    if (!same(running.assignment)) continue;
+    spdlog::info("worker {}: {} case {} (attempt {}) stopping: {}", info_.id, stop.job,
+                 stop.case_index, stop.attempt, stop.reason);
+    running.control->stop(stop.reason);
+  }
+}
+
 void Worker::serve_slot() {
   for (;;) {
-    service::Assignment assignment;
+    std::list<Running>::iterator slot;
     {
       std::unique_lock lock(mutex_);
       work_ready_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
       if (stopping_) return;
-      assignment = std::move(queue_.front());
+      // the time limit runs from the case's start on this slot
+      auto control = std::make_shared<interrupt::CaseControl>(queue_.front().max_case_s);
+      running_.push_back({std::move(queue_.front()), std::move(control)});
       queue_.pop_front();
-      ++running_;
+      slot = std::prev(running_.end());
     }
+    const service::Assignment& assignment = slot->assignment;
     spdlog::debug("worker {}: {} case {} (attempt {}) started", info_.id, assignment.job,
                   assignment.case_index, assignment.attempt);
     const auto wall_start = std::chrono::steady_clock::now();
+    runner::RunOptions run_options;
+    run_options.control = slot->control.get();
     runner::CaseRun run = runner::run_case(runner::Models::from_data_files(), assignment.scenario,
-                                           assignment.parameters);
+                                           assignment.parameters, run_options);
     service::Result result;
     result.job = assignment.job;
     result.case_index = assignment.case_index;
@@ -153,12 +213,22 @@ void Worker::serve_slot() {
     result.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     result.outcome = std::move(run.outcome);
+    const std::lock_guard lock(mutex_);
+    const std::optional<std::string> stopped = slot->control->stop_reason();
+    if (stopped) {
+      // the coordinator does not want this attempt (any more): nothing to report
+      spdlog::info("worker {}: {} case {} (attempt {}) stopped after {:.2f} s: {}", info_.id,
+                   assignment.job, assignment.case_index, assignment.attempt, result.wall_s,
+                   *stopped);
+      running_.erase(slot);
+      announce();
+      continue;
+    }
     if (result.outcome.status != study::CaseStatus::kOk)
       spdlog::warn("worker {}: {} case {} (attempt {}) {}: {}", info_.id, assignment.job,
                    assignment.case_index, assignment.attempt,
                    study::to_string(result.outcome.status), result.outcome.message);
-    const std::lock_guard lock(mutex_);
-    --running_;
+    running_.erase(slot);
     ++info_.completed;
     try {
       service::write(result_writer_, result, key_);

@@ -4,11 +4,14 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <list>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include <crashsweep/interrupt/case_interrupt.hpp>
 #include <crashsweep/service/messages.hpp>
 #include <crashsweep/service/stop_request.hpp>
 #include <crashsweep/transport/dds.hpp>
@@ -22,11 +25,16 @@ struct WorkerOptions {
   service::PoolKey key;  ///< the pool's secret: tags what it writes, checks what it reads
 };
 
-/// A worker of the pool (docs/architecture.md, "Topics"): announces itself and its free slots on
-/// WorkerStatus, reads the CaseAssignments of its own partition (only its own reach it), runs
-/// each on a slot thread of its own and publishes a CaseResult for every case it starts, whatever
-/// the case does. Setup in the constructor (throws transport::TransportError if DDS cannot be
-/// reached), the loop in run(), teardown in the destructor.
+/// A worker of the pool (docs/architecture.md, "Topics"): announces itself, its free slots and
+/// the cases it holds on WorkerStatus (at every change, and while it holds any at least four
+/// times a lease, which keeps their leases alive however long they run), reads the
+/// CaseAssignments of its own partition (only its own reach it), runs each on a slot thread of
+/// its own and publishes a CaseResult for every case it starts, whatever the case does, unless
+/// the coordinator told it to stop that attempt (a stop assignment: a queued case is dropped, a
+/// running one interrupted at its next step). A case past its time limit (Assignment::
+/// max_case_s) fails alone, "ran past N s", and the slot takes the next. Setup in the
+/// constructor (throws transport::TransportError if DDS cannot be reached), the loop in run(),
+/// teardown in the destructor.
 class Worker {
  public:
   explicit Worker(const WorkerOptions& options);
@@ -41,9 +49,20 @@ class Worker {
   [[nodiscard]] const std::string& id() const { return info_.id; }
 
  private:
+  /// A case on a slot, with what stops it.
+  struct Running {
+    service::Assignment assignment;
+    std::shared_ptr<interrupt::CaseControl> control;
+  };
+
   void serve_slot();
   void take_assignments();
+  /// Drops the queued attempt `stop` names, or stops it if it runs (with mutex_ held).
+  void stop_attempt(const service::Assignment& stop);
   void announce();
+  /// How long until the next announcement, with mutex_ held: often while cases are held, so
+  /// their leases stay alive.
+  [[nodiscard]] std::chrono::steady_clock::duration announce_interval() const;
 
   service::PoolKey key_;  // the pool's secret, or none
   service::WorkerInfo info_;
@@ -58,11 +77,13 @@ class Worker {
   transport::WaitSet waitset_;
   std::uint64_t received_ = 0;  // assignment samples taken (the waitset thread only)
   std::uint64_t not_mine_ = 0;  // of which named for another worker or not from the pool
+  // under a secret, the assignments taken: a captured one replayed is refused
+  service::ReplayGuard replay_;
 
   std::mutex mutex_;  // guards the queue, the counts and the announcements
   std::condition_variable work_ready_;
   std::deque<service::Assignment> queue_;
-  unsigned running_ = 0;
+  std::list<Running> running_;  // one per busy slot
   bool stopping_ = false;
   std::vector<std::thread> slots_;
 };

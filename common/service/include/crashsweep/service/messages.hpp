@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <crashsweep/service/pool_key.hpp>
+#include <crashsweep/service/replay_guard.hpp>
 #include <crashsweep/study/case_outcome.hpp>
 #include <crashsweep/study/parameters.hpp>
 namespace crashsweep::transport {
@@ -50,7 +51,17 @@ struct Progress {
   std::string message;
 };
 
-/// worker -> coordinator: who a worker is and how busy.
+/// A case a worker holds: running on a slot, or queued for one (WorkerInfo::cases).
+struct HeldCase {
+  std::string job;
+  std::uint32_t case_index = 0;
+  std::uint32_t attempt = 0;
+  bool running = false;
+  bool operator==(const HeldCase&) const = default;
+};
+
+/// worker -> coordinator: who a worker is and how busy, and the cases it holds (announced at
+/// every change and, while it holds any, often enough to keep their leases alive).
 struct WorkerInfo {
   std::string id;
   std::string host;
@@ -59,9 +70,12 @@ struct WorkerInfo {
   std::uint32_t free_slots = 0;
   std::uint64_t completed = 0;
   std::string model_version;
+  std::vector<HeldCase> cases;
+  Stamp stamp;  ///< as read (worker_from); a write stamps the sample afresh
 };
 
-/// coordinator -> worker: one case for one named worker.
+/// coordinator -> worker: one case for one named worker, or (stop) the order to stop an attempt
+/// of one it holds: dropped if queued, interrupted at its next step if running, never reported.
 struct Assignment {
   std::string job;
   std::uint32_t case_index = 0;
@@ -71,6 +85,9 @@ struct Assignment {
   std::string case_key;
   double lease_s = 0.0;
   study::CaseParameters parameters;
+  bool stop = false;        ///< stop attempt `attempt` of the case, run nothing
+  double max_case_s = 0.0;  ///< the case fails past this wall time on its worker; 0: no limit
+  std::string reason;       ///< why an attempt is stopped ("its job was cancelled")
 };
 
 /// The DDS partition a worker's assignments travel in: the coordinator writes each worker's cases
@@ -85,6 +102,7 @@ struct Result {
   std::uint32_t attempt = 0;
   double wall_s = 0.0;
   study::CaseOutcome outcome;
+  Stamp stamp;  ///< as read (result_from); a write stamps the sample afresh
 };
 
 /// cli -> coordinator: cancel a job (by name or store id).
@@ -112,13 +130,17 @@ class UnauthenticSample : public std::invalid_argument {
 
 // `sample` points at the topic's generated type (what transport::Reader::take hands out);
 // result_from throws std::invalid_argument for a status or metric this build does not know; each
-// throws UnauthenticSample (a std::invalid_argument) if `key` holds a secret the tag fails
-Submission submission_from(const void* sample, const PoolKey& key = {});
-Progress progress_from(const void* sample, const PoolKey& key = {});
-WorkerInfo worker_from(const void* sample, const PoolKey& key = {});
-Assignment assignment_from(const void* sample, const PoolKey& key = {});
-Result result_from(const void* sample, const PoolKey& key = {});
-Control control_from(const void* sample, const PoolKey& key = {});
+// throws UnauthenticSample (a std::invalid_argument) if `key` holds a secret the tag fails, or,
+// with a secret and a `replay` guard (the reader's own, one per reader), if the guard has seen
+// the sample or finds it too old (ReplayGuard)
+Submission submission_from(const void* sample, const PoolKey& key = {},
+                           ReplayGuard* replay = nullptr);
+Progress progress_from(const void* sample, const PoolKey& key = {}, ReplayGuard* replay = nullptr);
+WorkerInfo worker_from(const void* sample, const PoolKey& key = {}, ReplayGuard* replay = nullptr);
+Assignment assignment_from(const void* sample, const PoolKey& key = {},
+                           ReplayGuard* replay = nullptr);
+Result result_from(const void* sample, const PoolKey& key = {}, ReplayGuard* replay = nullptr);
+Control control_from(const void* sample, const PoolKey& key = {}, ReplayGuard* replay = nullptr);
 
 /// The key of an instance-state sample (no valid data): the worker id of a WorkerStatus sample.
 std::string worker_key_from(const void* sample);

@@ -38,6 +38,10 @@ struct StoreOptions {
   /// crash loses none. The default, NORMAL, is safe against the process crashing (WAL) but may
   /// lose the last commits to a power loss.
   bool durable = false;
+  /// Read only: run SQLite's quick_check over every page at the open, as a writable open always
+  /// does (`store check`, `store backup`, `run` before it starts its pool). Otherwise a reader
+  /// finds a damaged page when it reads it.
+  bool check_pages = false;
 };
 
 /// What `crashsweep store check` found: SQLite's integrity check, then the store's own
@@ -97,7 +101,18 @@ struct PendingCase {
   std::int64_t case_index = 0;
   std::string key;
   std::string parameters_json;
-  std::int64_t attempt = 0;  ///< attempts handed out so far
+  std::int64_t attempt = 0;       ///< attempts handed out so far
+  std::int64_t lost_workers = 0;  ///< hand-outs whose worker was lost while it ran the case
+  std::int64_t silences = 0;      ///< hand-outs whose worker stopped reporting the case
+};
+
+/// How often a case's hand-outs were lost so far (the coordinator's count against
+/// --max-attempts, kept across its restarts).
+struct CaseLosses {
+  std::int64_t job_id = 0;
+  std::int64_t case_index = 0;
+  std::int64_t lost_workers = 0;
+  std::int64_t silences = 0;
 };
 
 /// One row of a query: a case with its parameters and, once it ran, its result.
@@ -125,8 +140,12 @@ study::CaseParameters parse_parameters(const std::string& parameters_json);
 class Store {
  public:
   /// Opens (creating if needed, unless read only) the store at `path`. An existing file is
-  /// checked first (its header, then SQLite's quick_check) and refused with UnusableStore before
-  /// anything is written to it. Throws StoreError if it cannot be opened.
+  /// checked first and refused with UnusableStore before anything is written to it: its header
+  /// (an SQLite database, no shorter than the pages its header counts) and its schema; opened
+  /// for writing (a coordinator, once at its start) or with check_pages, SQLite's quick_check
+  /// over every page too. Another read-only open skips that full pass (it is a second per
+  /// 400 MiB of store): a damaged page a query reads is refused then, as UnusableStore. Throws
+  /// StoreError if it cannot be opened.
   explicit Store(const std::filesystem::path& path, StoreOptions options = {});
   ~Store();
   Store(const Store&) = delete;
@@ -142,6 +161,9 @@ class Store {
   /// case that is terminal, or not newer than its latest, changes nothing.
   void mark_running(const std::vector<Handout>& handouts);
 
+  /// Stores cases' loss counts (the new totals), in one transaction; a terminal case is left as
+  /// it is.
+  void record_losses(const std::vector<CaseLosses>& losses);
   /// Records a batch of outcomes in one transaction. An outcome for a case that is already
   /// terminal, or of an attempt older than the case's latest, is ignored (a late result of a
   /// superseded attempt). Returns how many were recorded.
@@ -154,6 +176,9 @@ class Store {
   /// A job by name or id; std::nullopt if there is none.
   [[nodiscard]] std::optional<JobSummary> job(const std::string& name_or_id) const;
   [[nodiscard]] std::vector<JobSummary> jobs() const;
+  /// The job stored last (the highest id), without summarising the others; std::nullopt in an
+  /// empty store.
+  [[nodiscard]] std::optional<JobSummary> latest_job() const;
   /// The job file a job was created from, as written. Throws StoreError if there is no such job.
   [[nodiscard]] std::string spec_text(std::int64_t job_id) const;
   /// The model version job `job_id` was computed with. Throws StoreError if there is no such job.
@@ -183,7 +208,7 @@ class Store {
   void execute(const char* sql) const;
   static void require_sqlite_header(const std::filesystem::path& path);
   void quick_check() const;
-  void add_missing_metric_columns();
+  void add_missing_columns();
   [[nodiscard]] JobSummary summary(std::int64_t job_id) const;
   void refresh_state(std::int64_t job_id);
 

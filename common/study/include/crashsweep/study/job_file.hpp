@@ -12,6 +12,13 @@
 
 namespace crashsweep::study {
 
+/// What a job file asks of the pool beyond its cases (`[limits]`).
+struct JobLimits {
+  /// The longest one case may run on its worker, s of wall time; past it the case fails ("ran
+  /// past N s"). Unset: the coordinator's --max-case-s, if any.
+  std::optional<double> case_s;
+};
+
 /// A sweep job (docs/architecture.md "Job files") expanded into its cases.
 struct Job {
   std::string name;
@@ -22,6 +29,7 @@ struct Job {
   /// The `[sample]` design, if the job has one: every sweep point (or the job's one point) gets
   /// its cases_per_point() cases, in a row (design_place() says which is which).
   std::optional<SampleDesign> design;
+  JobLimits limits;
 };
 
 /// Names a parameter may take that the study cannot know by itself (the vehicles are files of
@@ -45,5 +53,9 @@ Job load_job(const std::filesystem::path& path, const KnownNames& known = {});
 
 /// The same from text (what a coordinator receives); `origin` names it in errors.
 Job parse_job(const std::string& text, const std::string& origin, const KnownNames& known = {});
+
+/// The `[limits]` of a job file's text alone (a coordinator resuming a stored job), without
+/// expanding its cases. Throws datafile::DataFileError as parse_job does for `[limits]`.
+JobLimits parse_job_limits(const std::string& text, const std::string& origin);
 
 }  // namespace crashsweep::study
