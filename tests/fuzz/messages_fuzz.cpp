@@ -38,6 +38,15 @@ Enum any_of(FuzzedDataProvider& bytes, int last) {
   return static_cast<Enum>(bytes.ConsumeIntegralInRange<int>(0, last));
 }
 
+// the stamp and the tag every sample carries
+template <typename Sample>
+void seal(Sample& sample, FuzzedDataProvider& bytes, Strings& strings) {
+  sample.origin = strings.next();
+  sample.sequence_number = bytes.ConsumeIntegral<std::uint64_t>();
+  sample.sent_ns = bytes.ConsumeIntegral<std::int64_t>();
+  sample.mac = strings.next();
+}
+
 }  // namespace
 
 // the name libFuzzer calls
@@ -48,6 +57,10 @@ extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
   Strings strings(bytes);
   std::vector<crashsweep_CaseParameter> parameters;
   std::vector<crashsweep_Metric> metrics;
+  std::vector<crashsweep_HeldCase> held;
+  // a reader's replay guard, kept across inputs as a reader keeps it across samples
+  static service::ReplayGuard replay;
+  service::ReplayGuard* guard = bytes.ConsumeBool() ? &replay : nullptr;
   // read in an open pool or under a secret (any tag then refused as UnauthenticSample, a
   // std::invalid_argument, unless it is right)
   static const service::PoolKey secret = service::PoolKey::from_bytes("a fuzzed pool's secret!");
@@ -57,8 +70,8 @@ extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
       case 0: {
         crashsweep_JobSubmit s{strings.next(), strings.next(), strings.next(), strings.next(),
                                strings.next()};
-        s.mac = strings.next();
-        (void)service::submission_from(&s, key);
+        seal(s, bytes, strings);
+        (void)service::submission_from(&s, key, guard);
         break;
       }
       case 1: {
@@ -75,8 +88,8 @@ extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
         s.cases_per_second = bytes.ConsumeFloatingPoint<double>();
         s.eta_s = bytes.ConsumeFloatingPoint<double>();
         s.message = strings.next();
-        s.mac = strings.next();
-        (void)service::progress_from(&s, key);
+        seal(s, bytes, strings);
+        (void)service::progress_from(&s, key, guard);
         break;
       }
       case 2: {
@@ -88,10 +101,17 @@ extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
         s.free_slots = bytes.ConsumeIntegral<std::uint32_t>();
         s.cases_completed = bytes.ConsumeIntegral<std::uint64_t>();
         s.model_version = strings.next();
-        s.mac = strings.next();
+        const std::size_t cases = bytes.ConsumeIntegralInRange<std::size_t>(0, 24);
+        for (std::size_t i = 0; i < cases; ++i)
+          held.push_back({strings.next(), bytes.ConsumeIntegral<std::uint32_t>(),
+                          bytes.ConsumeIntegral<std::uint32_t>(), bytes.ConsumeBool()});
+        s.cases._length = static_cast<std::uint32_t>(held.size());
+        s.cases._maximum = s.cases._length;
+        s.cases._buffer = held.data();
+        seal(s, bytes, strings);
         // the key alone first: worker_from may refuse the sample
         (void)service::worker_key_from(&s);
-        (void)service::worker_from(&s, key);
+        (void)service::worker_from(&s, key, guard);
         break;
       }
       case 3: {
@@ -111,8 +131,11 @@ extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
         s.parameters._length = static_cast<std::uint32_t>(parameters.size());
         s.parameters._maximum = s.parameters._length;
         s.parameters._buffer = parameters.data();
-        s.mac = strings.next();
-        (void)service::assignment_from(&s, key);
+        s.action = any_of<crashsweep_AssignmentAction>(bytes, crashsweep_ASSIGN_STOP);
+        s.max_case_s = bytes.ConsumeFloatingPoint<double>();
+        s.reason = strings.next();
+        seal(s, bytes, strings);
+        (void)service::assignment_from(&s, key, guard);
         break;
       }
       case 4: {
@@ -133,15 +156,15 @@ extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
         s.metrics._maximum = s.metrics._length;
         s.metrics._buffer = metrics.data();
         s.result_json = strings.next();
-        s.mac = strings.next();
-        (void)service::result_from(&s, key);
+        seal(s, bytes, strings);
+        (void)service::result_from(&s, key, guard);
         break;
       }
       default: {
         crashsweep_JobControl s{strings.next(),
                                 any_of<crashsweep_ControlAction>(bytes, crashsweep_CONTROL_CANCEL)};
-        s.mac = strings.next();
-        (void)service::control_from(&s, key);
+        seal(s, bytes, strings);
+        (void)service::control_from(&s, key, guard);
         break;
       }
     }

@@ -29,7 +29,7 @@ TEST(ReplayGuard, ASampleIsTakenOnceAndOutOfOrderWithinTheWindow) {
 }
 
 TEST(ReplayGuard, ASampleOlderThanTheAgeLimitOrFromTheFutureIsRefused) {
-  ReplayGuard guard(ReplayGuard::Mode::kWindow, std::chrono::seconds(60));
+  ReplayGuard guard(ReplayGuard::Mode::kWork, std::chrono::seconds(60));
   // an earlier incarnation's sample, captured and replayed two minutes on
   EXPECT_FALSE(guard.accept(stamp("old", 1, kNow - 120 * kSecond), "", kNow));
   EXPECT_FALSE(guard.accept(stamp("ahead", 1, kNow + 120 * kSecond), "", kNow));
@@ -39,8 +39,19 @@ TEST(ReplayGuard, ASampleOlderThanTheAgeLimitOrFromTheFutureIsRefused) {
   EXPECT_FALSE(guard.accept(stamp("fresh", 2, kNow - 58 * kSecond), "", kNow + 200 * kSecond));
 }
 
-TEST(ReplayGuard, PerInstanceAnOlderStatusOfTheSameJobIsRefusedWhateverItsAge) {
-  ReplayGuard guard(ReplayGuard::Mode::kPerInstance);
+TEST(ReplayGuard, ARequestOlderThanOneTakenOfTheSameInstanceIsRefused) {
+  ReplayGuard guard(ReplayGuard::Mode::kRequest);
+  // a submission the coordinator never took (seq 7), then the cli's resend of it (seq 9)
+  EXPECT_TRUE(guard.accept(stamp("cli", 9), "job/cli/1", kNow));
+  EXPECT_FALSE(guard.accept(stamp("cli", 7), "job/cli/1", kNow));
+  // another submission of the same writer, older but of another instance, is in order
+  EXPECT_TRUE(guard.accept(stamp("cli", 8), "job/cli/2", kNow));
+  // and the age limit holds as for kWork
+  EXPECT_FALSE(guard.accept(stamp("cli", 20, kNow - 120 * kSecond), "job/cli/3", kNow));
+}
+
+TEST(ReplayGuard, HistoryAnOlderStatusOfTheSameJobIsRefusedWhateverItsAge) {
+  ReplayGuard guard(ReplayGuard::Mode::kHistory);
   // a late joiner's history: old statuses of other jobs, in any order
   EXPECT_TRUE(guard.accept(stamp("c", 900, kNow - 3600 * kSecond), "job-b", kNow));
   EXPECT_TRUE(guard.accept(stamp("c", 100, kNow - 7200 * kSecond), "job-a", kNow));

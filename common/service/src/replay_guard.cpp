@@ -38,27 +38,36 @@ Stamp next_stamp() {
 
 bool ReplayGuard::accept(const Stamp& stamp, std::string_view instance, std::int64_t now_ns) {
   if (stamp.origin.empty() || stamp.sequence == 0) return false;
-  if (mode_ == Mode::kPerInstance) {
-    // each instance's samples of one writer arrive in order: only a newer one is taken
-    auto [latest, added] = latest_.try_emplace({stamp.origin, std::string(instance)}, 0);
-    if (!added && stamp.sequence <= latest->second) return false;
-    latest->second = stamp.sequence;
-    return true;
+  const bool windowed = mode_ != Mode::kHistory;
+  if (windowed) {
+    // too old, or from a clock too far ahead: a capture replayed later, or an earlier
+    // incarnation
+    const std::int64_t age_ns = now_ns - stamp.sent_ns;
+    if (age_ns > max_age_ns_ || age_ns < -max_age_ns_) return false;
+    forget_old(now_ns);
   }
-  // too old, or from a clock too far ahead: a capture replayed later, or an earlier incarnation
-  const std::int64_t age_ns = now_ns - stamp.sent_ns;
-  if (age_ns > max_age_ns_ || age_ns < -max_age_ns_) return false;
-  forget_old(now_ns);
   auto found = origins_.find(stamp.origin);
   if (found == origins_.end()) found = origins_.emplace(stamp.origin, Seen{}).first;
   Seen& seen = found->second;
-  if (stamp.sequence + kWindow <= seen.highest) return false;
-  if (!seen.taken.insert(stamp.sequence).second) return false;
-  if (stamp.sequence > seen.highest) {
-    seen.highest = stamp.sequence;
-    // what has fallen out of the window is refused by the test above: no need to keep it
-    seen.taken.erase(seen.taken.begin(),
-                     seen.taken.lower_bound(seen.highest - std::min(seen.highest, kWindow)));
+  // an instance's samples of one writer: only a newer one than any taken
+  const bool ordered = mode_ != Mode::kWork;
+  const auto newest = ordered ? seen.instances.find(instance) : seen.instances.end();
+  if (newest != seen.instances.end() && stamp.sequence <= newest->second) return false;
+  if (windowed) {
+    if (stamp.sequence + kWindow <= seen.highest) return false;
+    if (!seen.taken.insert(stamp.sequence).second) return false;
+    if (stamp.sequence > seen.highest) {
+      seen.highest = stamp.sequence;
+      // what has fallen out of the window is refused by the test above: no need to keep it
+      seen.taken.erase(seen.taken.begin(),
+                       seen.taken.lower_bound(seen.highest - std::min(seen.highest, kWindow)));
+    }
+  }
+  if (ordered) {
+    if (newest != seen.instances.end())
+      newest->second = stamp.sequence;
+    else
+      seen.instances.emplace(std::string(instance), stamp.sequence);
   }
   seen.last_heard_ns = now_ns;
   return true;

@@ -65,7 +65,12 @@ std::string ServiceClient::submit(const study::Job& job, const std::filesystem::
   submission.spec_toml = job.spec_text;
   submission.source_path = source.string();
   service::write(submit_writer_, submission, key_);
+  submission_ = submission;
   return submission.id;
+}
+
+void ServiceClient::resend_submission() const {
+  if (submission_) service::write(submit_writer_, *submission_, key_);
 }
 
 void ServiceClient::cancel(const std::string& job, std::chrono::milliseconds timeout) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <crashsweep/service/messages.hpp>
@@ -32,6 +33,13 @@ class ServiceClient {
   /// Waits up to `timeout` for a coordinator to be listening; throws ServiceUnavailable if none.
   std::string submit(const study::Job& job, const std::filesystem::path& source,
                      std::chrono::milliseconds timeout);
+
+  /// Writes the last submission again, freshly stamped (the same submission id: the coordinator
+  /// takes it as the job it is). For a submission no status has answered: the writer matches
+  /// the first reader of JobSubmit it finds, which need not be the coordinator's, and a
+  /// volatile sample written before the coordinator matched never reaches it. Throws
+  /// transport::TransportError.
+  void resend_submission() const;
 
   /// Asks the coordinator to cancel a job (name or id). Throws ServiceUnavailable as submit().
   void cancel(const std::string& job, std::chrono::milliseconds timeout);
@@ -64,9 +72,10 @@ class ServiceClient {
   transport::Reader status_reader_;
   transport::Writer control_writer_;
   std::uint64_t dropped_ = 0;
+  std::optional<service::Submission> submission_;  // the last one submitted
   // under a secret: a status replayed (one of a job the coordinator has since superseded) is
   // refused; JobStatus's history is old by design, so there is no age limit
-  service::ReplayGuard status_replay_{service::ReplayGuard::Mode::kPerInstance};
+  service::ReplayGuard status_replay_{service::ReplayGuard::Mode::kHistory};
   transport::WaitSet status_waitset_;
 };
 

@@ -61,6 +61,17 @@ std::optional<Progress> follow_submission(ServiceClient& client, const std::stri
   // a bar redrawn in place on a terminal; elsewhere (a CI log) a line at every tenth
   const bool terminal = isatty(STDERR_FILENO) != 0;
   int tenths_shown = -1;
+  // unanswered, the submission may have gone to another reader of JobSubmit alone (the writer
+  // waited for the first match): it goes out again every 2 s until the coordinator answers
+  constexpr auto kResend = std::chrono::seconds(2);
+  auto sent_at = std::chrono::steady_clock::now();
+  const auto resend_or_give_up = [&] {
+    if (!last && std::chrono::steady_clock::now() - sent_at >= kResend) {
+      client.resend_submission();
+      sent_at = std::chrono::steady_clock::now();
+    }
+    return give_up && give_up();
+  };
   client.follow(
       [&](const Progress& p) {
         const bool ours = (p.job == submission && p.state == JobState::kRejected) ||
@@ -82,7 +93,7 @@ std::optional<Progress> follow_submission(ServiceClient& client, const std::stri
         }
         return !to_the_end || service::is_terminal(p.state);
       },
-      to_the_end ? limit : milliseconds(options.timeout_s), interrupted, give_up);
+      to_the_end ? limit : milliseconds(options.timeout_s), interrupted, resend_or_give_up);
   if (drawn) err << '\n';
   return last;
 }

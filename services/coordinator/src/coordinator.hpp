@@ -93,10 +93,10 @@ class Coordinator {
   std::optional<std::string> store_fault_;
   DropLog drops_;  // samples without a valid tag, said without flooding the log
   // under a secret, what each reader has taken: a captured sample replayed is refused
-  service::ReplayGuard submit_replay_;
+  service::ReplayGuard submit_replay_{service::ReplayGuard::Mode::kRequest};
   service::ReplayGuard worker_replay_;
   service::ReplayGuard result_replay_;
-  service::ReplayGuard control_replay_;
+  service::ReplayGuard control_replay_{service::ReplayGuard::Mode::kRequest};
   Clock::time_point retry_at_{};
   Clock::duration backoff_{};
 };
