@@ -193,7 +193,14 @@ TEST(Store, AReadOnlyOpenRefusesAStoreCutShortAndFindsTheLatestJob) {
   const auto size = std::filesystem::file_size(path);
   ASSERT_GT(size, 8192U);
   std::filesystem::resize_file(path, size - 4096);
-  EXPECT_THROW(Store(path, StoreOptions{.read_only = true}), UnusableStore);
+  // refused by the header's count, before any page is read
+  try {
+    const Store cut(path, StoreOptions{.read_only = true});
+    ADD_FAILURE() << "a store cut short was opened";
+  } catch (const UnusableStore& error) {
+    EXPECT_NE(std::string(error.what()).find("bytes where its header counts"), std::string::npos)
+        << error.what();
+  }
   EXPECT_THROW(Store{path}, UnusableStore);
 }
 
