@@ -224,7 +224,8 @@ int run_job(const RunOptions& options, const std::atomic<bool>& interrupted, std
         end->total - finished, end->total, finished);
   }
   try {
-    const store::Store store(options.store);
+    // only read (its pages were checked before the pool started)
+    const store::Store store(options.store, store::StoreOptions{.read_only = true});
     const auto summary = store.job(job.name);
     if (!summary) throw store::StoreError("the job is not in the store");
     QueryOptions query;
@@ -275,7 +276,7 @@ int submit_job(const std::filesystem::path& job_file, bool wait, const ServiceOp
       const int code = report_end(*answer, err);
       if (!junit.empty() && answer->state != JobState::kRejected) {
         // the cases as the coordinator's store has them
-        const store::Store results(store);
+        const store::Store results(store, store::StoreOptions{.read_only = true});
         const auto summary = results.job(job.name);
         if (!summary) throw store::StoreError("the job is not in " + store.string());
         write_junit(junit, summary->name, junit_cases_of_job(results, *summary));
