@@ -1489,6 +1489,28 @@ TEST(Service, ACaseFarPastItsTimeLimitFailsAloneAndItsWorkerRunsTheNext) {
     EXPECT_EQ(rows[i].attempt, 1) << i;
   }
   std::cout << "[time limit] run with a case stopped at 0.1 s took " << took_s << " s\n";
+
+  // the job file's [limits] wins over a coordinator's far longer --max-case-s; submit --wait
+  // exits 1 for the failed case
+  const Pool pool = pool_in(dir, 32);
+  std::vector<std::string> coordinator_arguments = pool.coordinator();
+  coordinator_arguments.insert(coordinator_arguments.end(), {"--max-case-s", "600"});
+  ServiceProcess coordinator(coordinator_arguments, pool.log);
+  ServiceProcess worker(pool.worker(), pool.log);
+  const auto limited_by_file =
+      dir.write("by-file.toml",
+                "name = \"by-file\"\nscenario = \"head-drop\"\n[limits]\ncase_s = 0.1\n"
+                "[sweep.zip]\nduration_s = [1.0, 0.01]\nstep_s = [1e-6, 1e-4]\n");
+  std::vector<std::string> submit = pool.submit(limited_by_file);
+  submit.insert(submit.end(), {"--wait", "--timeout-s", "120"});
+  const auto waited = run_process(submit, dir.path());
+  EXPECT_EQ(waited.exit_code, 1) << waited.out << waited.err << testing::read_text(pool.log);
+  const auto by_file = rows_of(pool.store, "by-file");
+  ASSERT_EQ(by_file.size(), 2U);
+  EXPECT_EQ(by_file[0].status, "failed");
+  EXPECT_EQ(by_file[0].message, "ran past 0.1 s");
+  EXPECT_EQ(by_file[1].status, "ok");
+  EXPECT_TRUE(worker.alive());
 }
 
 // a cancel while a case of many seconds runs stops it in its worker at once: the slot is free
@@ -1510,6 +1532,7 @@ TEST(Service, ACancelDuringALongCaseFreesItsWorkersSlotWithinASecond) {
                std::chrono::seconds(60)))
       << testing::read_text(pool.log);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // well into the case
+  const auto cancel_started = Clock::now();
   const auto cancel =
       run_process({CRASHSWEEP_BINARY, "cancel", "long", "--domain", pool.domain}, dir.path());
   const auto cancelled_at = Clock::now();
@@ -1521,7 +1544,10 @@ TEST(Service, ACancelDuringALongCaseFreesItsWorkersSlotWithinASecond) {
                std::chrono::seconds(30)))
       << testing::read_text(pool.log);
   const double freed_s = std::chrono::duration<double>(Clock::now() - cancelled_at).count();
-  std::cout << "[cancel] the worker's slot was free " << freed_s << " s after the cancel\n";
+  std::cout << fmt::format(
+      "[cancel] the worker's slot was free {:.3f} s after the cancel command returned, {:.3f} s "
+      "after it started (its own start and discovery included)\n",
+      freed_s, std::chrono::duration<double>(Clock::now() - cancel_started).count());
   EXPECT_LT(freed_s, 1.0);
   EXPECT_NE(testing::read_text(pool.log).find("its job was cancelled"), std::string::npos);
   // the freed slot takes the next job's case at once

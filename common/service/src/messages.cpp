@@ -223,9 +223,9 @@ Stamp stamp_of(const Sample& sample) {
 
 // a value read from the wire, once its tag is checked and, with a guard, once it is known to be
 // no replay (in an open pool, as it came)
-template <typename Value, typename Sample>
+template <typename Value, typename Sample, typename Instance>
 Value checked(Value value, const Sample& sample, const PoolKey& key, ReplayGuard* replay,
-              const char* topic, std::string_view instance) {
+              const char* topic, const Instance& instance_of) {
   if (!key.present()) return value;
   const Stamp stamp = stamp_of(sample);
   const std::string_view tag =
@@ -233,7 +233,7 @@ Value checked(Value value, const Sample& sample, const PoolKey& key, ReplayGuard
   if (!key.accepts(content(value) + content(stamp), tag))
     throw UnauthenticSample(
         fmt::format("a {} sample without a valid HMAC under the pool secret", topic));
-  if (replay != nullptr && !replay->accept(stamp, instance, wall_clock_ns()))
+  if (replay != nullptr && !replay->accept(stamp, instance_of(value), wall_clock_ns()))
     throw UnauthenticSample(fmt::format(
         "a {} sample replayed (taken before, or written too long ago by its stamp)", topic));
   return value;
@@ -413,7 +413,7 @@ Submission submission_from(const void* sample, const PoolKey& key, ReplayGuard* 
   const auto& s = *static_cast<const crashsweep_JobSubmit*>(sample);
   return checked(Submission{text(s.job_id), text(s.name), text(s.spec_toml), text(s.source_path),
                             text(s.submitter)},
-                 s, key, replay, "JobSubmit", text(s.job_id));
+                 s, key, replay, "JobSubmit", [](const Submission& v) { return v.id; });
 }
 
 Progress progress_from(const void* sample, const PoolKey& key, ReplayGuard* replay) {
@@ -431,7 +431,8 @@ Progress progress_from(const void* sample, const PoolKey& key, ReplayGuard* repl
   progress.cases_per_second = s.cases_per_second;
   progress.eta_s = s.eta_s;
   progress.message = text(s.message);
-  return checked(std::move(progress), s, key, replay, "JobStatus", text(s.job_id));
+  return checked(std::move(progress), s, key, replay, "JobStatus",
+                 [](const Progress& v) { return v.job; });
 }
 
 WorkerInfo worker_from(const void* sample, const PoolKey& key, ReplayGuard* replay) {
@@ -442,7 +443,8 @@ WorkerInfo worker_from(const void* sample, const PoolKey& key, ReplayGuard* repl
     const crashsweep_HeldCase& held = s.cases._buffer[i];
     worker.cases.push_back({text(held.job_id), held.case_index, held.attempt, held.running});
   }
-  return checked(std::move(worker), s, key, replay, "WorkerStatus", text(s.worker_id));
+  return checked(std::move(worker), s, key, replay, "WorkerStatus",
+                 [](const WorkerInfo& v) { return v.id; });
 }
 
 std::string worker_key_from(const void* sample) {
@@ -485,7 +487,7 @@ Assignment assignment_from(const void* sample, const PoolKey& key, ReplayGuard* 
   assignment.max_case_s = s.max_case_s;
   assignment.reason = text(s.reason);
   return checked(std::move(assignment), s, key, replay, "CaseAssignment",
-                 fmt::format("{}/{}", assignment.job, assignment.case_index));
+                 [](const Assignment& v) { return fmt::format("{}/{}", v.job, v.case_index); });
 }
 
 std::string assignment_partition(const std::string& worker_id) {
@@ -514,12 +516,13 @@ Result result_from(const void* sample, const PoolKey& key, ReplayGuard* replay) 
   result.outcome.result_json = text(s.result_json);
   result.stamp = stamp_of(s);
   return checked(std::move(result), s, key, replay, "CaseResult",
-                 fmt::format("{}/{}", result.job, result.case_index));
+                 [](const Result& v) { return fmt::format("{}/{}", v.job, v.case_index); });
 }
 
 Control control_from(const void* sample, const PoolKey& key, ReplayGuard* replay) {
   const auto& s = *static_cast<const crashsweep_JobControl*>(sample);
-  return checked(Control{text(s.job_id)}, s, key, replay, "JobControl", text(s.job_id));
+  return checked(Control{text(s.job_id)}, s, key, replay, "JobControl",
+                 [](const Control& v) { return v.job; });
 }
 
 }  // namespace crashsweep::service

@@ -112,9 +112,13 @@ void Scheduler::hold(KnownWorker& worker, Clock::time_point now) {
         continue;
       }
       const auto entry = job.cases.find(index);
-      const auto queued = std::find(job.queue.begin(), job.queue.end(), index);
-      if (flight == job.flights.end() && entry != job.cases.end() &&
-          entry->second.attempt == held.attempt && queued != job.queue.end() && candidate(worker)) {
+      // the queue is searched only for such a case (a finished one, the common stale sighting,
+      // has no entry): it may be long
+      const bool adoptable = flight == job.flights.end() && entry != job.cases.end() &&
+                             entry->second.attempt == held.attempt && candidate(worker);
+      const auto queued =
+          adoptable ? std::find(job.queue.begin(), job.queue.end(), index) : job.queue.end();
+      if (queued != job.queue.end()) {
         // its latest attempt, handed out before a restart (or before a silence here) and held by
         // the worker it went to: taken back as that worker's, not run twice
         job.queue.erase(queued);
