@@ -202,7 +202,7 @@ void Scheduler::release(const std::string& id) {
 }
 
 std::string Scheduler::failure_message(const CaseEntry& entry) const {
-  const std::string silent =
+  std::string silent =
       fmt::format("no word from its worker for {:g} s, {} times", options_.lease_s, entry.silences);
   if (entry.silences == 0)
     return fmt::format("lost {} workers while running this case", entry.lost_workers);
