@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """How long a store's users take on a summary store of a million results, and what share of it
-SQLite's `PRAGMA quick_check` (run by every Store open of an existing file) is.
+SQLite's `PRAGMA quick_check` is (every Store open of an existing file ran it before issue 27;
+now the writer, `run`'s pre-check, `store check` and `store backup` do).
 
     python3 tests/bench/big_store.py --bin build/release/bin [--previous-bin DIR]
                                      [--results 1000000] [--store PATH [--keep]] [--repeat 5]
@@ -293,27 +294,17 @@ def op_run(bindir, store, work, label, rep):
         os.remove(job)
 
 
-def py_quick_check(store):
+def py_pragma_check(store, pragma):
+    """SQLite's own check (`quick_check(5)`, `integrity_check(20)`) through Python's sqlite3,
+    the open included; seconds."""
     start = time.perf_counter()
     db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
     try:
-        found = [row[0] for row in db.execute("PRAGMA quick_check(5)")]
+        found = [row[0] for row in db.execute(f"PRAGMA {pragma}")]
     finally:
         db.close()
     if found != ["ok"]:
-        raise BenchError(f"quick_check: {found}")
-    return time.perf_counter() - start
-
-
-def py_integrity_check(store):
-    start = time.perf_counter()
-    db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
-    try:
-        found = [row[0] for row in db.execute("PRAGMA integrity_check(20)")]
-    finally:
-        db.close()
-    if found != ["ok"]:
-        raise BenchError(f"integrity_check: {found}")
+        raise BenchError(f"{pragma}: {found}")
     return time.perf_counter() - start
 
 
@@ -424,7 +415,7 @@ def measure(bins, stores, repeat, work):
                 record("coordinator SIGTERM to exit", store_label, build, down)
         each("run 2 new cases, 1 worker", store_label,
              lambda bindir, rep: op_run(bindir, store, work, store_label, rep), untimed=False)
-        python = [("py: PRAGMA quick_check(5)", lambda: py_quick_check(store)),
+        python = [("py: PRAGMA quick_check(5)", lambda: py_pragma_check(store, "quick_check(5)")),
                   ("py: open + count(sqlite_master)", lambda: py_bare_open(store)),
                   ("py: Store::job + summary SQL", lambda: py_job_lookup(
                       store, "bench-small" if store_label != "seed" else "bench-seed")),
@@ -435,7 +426,7 @@ def measure(bins, stores, repeat, work):
             for _ in range(repeat):
                 record(operation, store_label, "sqlite3", function())
         record("py: PRAGMA integrity_check(20) (once)", store_label, "sqlite3",
-               py_integrity_check(store))
+               py_pragma_check(store, "integrity_check(20)"))
     return figures
 
 
