@@ -27,10 +27,10 @@ void CaseControl::stop(const std::string& reason) {
 void CaseControl::check() const {
   if (stopped_.load(std::memory_order_acquire)) {
     const std::lock_guard lock(mutex_);
-    throw CaseInterrupted(reason_, true);
+    throw CaseInterrupted(reason_);
   }
   if (limited_ && std::chrono::steady_clock::now() > deadline_)
-    throw CaseInterrupted(fmt::format("ran past {:g} s", limit_s_), false);
+    throw CaseInterrupted(fmt::format("ran past {:g} s", limit_s_));
 }
 
 std::optional<std::string> CaseControl::stop_reason() const {

@@ -149,6 +149,9 @@ void Scheduler::stop_attempt(const std::string& worker, const std::string& job,
                              const std::string& reason) {
   spdlog::info("job {} case {} (attempt {}) on {}: told to stop ({})", job, case_index, attempt,
                worker, reason);
+  // told once: while the worker still names it, it is not told again (hold)
+  if (const auto known = workers_.find(worker); known != workers_.end())
+    known->second.stopping.insert({job, case_index, attempt});
   service::Assignment stop;
   stop.job = job;
   stop.case_index = case_index;
@@ -296,8 +299,6 @@ void Scheduler::cancel(const store::JobSummary& summary) {
     // running or queued there: the slot is freed at the case's next step
     stop_attempt(flight.worker, job.name, static_cast<std::uint32_t>(index), flight.attempt,
                  "its job was cancelled");
-    if (const auto worker = workers_.find(flight.worker); worker != workers_.end())
-      worker->second.stopping.insert({job.name, static_cast<std::uint32_t>(index), flight.attempt});
   }
   spdlog::info("job {} cancelled: {} case(s) not run", job.name, job.cases.size());
   publish(job, service::JobState::kCancelled,

@@ -205,6 +205,7 @@ class Scheduler {
   void requeue(ActiveJob& job, std::int64_t case_index, const std::string& why, Loss loss);
   /// The cases a worker names in a status: leases renewed, hand-outs adopted, stops sent.
   void hold(KnownWorker& worker, Clock::time_point now);
+  /// Tells `worker` to stop an attempt (Decisions::stops) and remembers it told it.
   void stop_attempt(const std::string& worker, const std::string& job, std::uint32_t case_index,
                     std::uint32_t attempt, const std::string& reason);
   [[nodiscard]] Clock::duration lease() const;

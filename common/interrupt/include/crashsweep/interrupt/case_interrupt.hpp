@@ -10,16 +10,11 @@
 namespace crashsweep::interrupt {
 
 /// A case was stopped from outside its physics: it ran past its time limit, or it was stopped on
-/// request (its job cancelled, its attempt superseded). what() says which ("ran past 2 s").
+/// request (its job cancelled, its attempt superseded). what() says which ("ran past 2 s");
+/// CaseControl::stop_reason() tells a requested stop from the limit.
 class CaseInterrupted : public std::runtime_error {
  public:
-  CaseInterrupted(const std::string& reason, bool requested)
-      : std::runtime_error(reason), requested_(requested) {}
-  /// True if stop() was asked for; false if the time limit ran out.
-  [[nodiscard]] bool requested() const { return requested_; }
-
- private:
-  bool requested_;
+  using std::runtime_error::runtime_error;
 };
 
 /// How one running case may be stopped: a time limit (wall time since construction) and a stop
@@ -35,7 +30,7 @@ class CaseControl {
   /// reason given is kept.
   void stop(const std::string& reason);
 
-  /// Throws CaseInterrupted if a stop was asked for (requested() true) or the time limit has
+  /// Throws CaseInterrupted if a stop was asked for (with its reason) or the time limit has
   /// passed (the reason "ran past N s").
   void check() const;
 
