@@ -294,28 +294,28 @@ def op_run(bindir, store, work, label, rep):
         os.remove(job)
 
 
-def py_pragma_check(store, pragma):
-    """SQLite's own check (`quick_check(5)`, `integrity_check(20)`) through Python's sqlite3,
-    the open included; seconds."""
+def timed_read(store, read):
+    """Seconds to open `store` read only through Python's sqlite3, run `read(db)` and close it."""
     start = time.perf_counter()
     db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
     try:
-        found = [row[0] for row in db.execute(f"PRAGMA {pragma}")]
+        read(db)
     finally:
         db.close()
-    if found != ["ok"]:
-        raise BenchError(f"{pragma}: {found}")
     return time.perf_counter() - start
+
+
+def py_pragma_check(store, pragma):
+    """SQLite's own check (`quick_check(5)`, `integrity_check(20)`), the open included."""
+    def check(db):
+        found = [row[0] for row in db.execute(f"PRAGMA {pragma}")]
+        if found != ["ok"]:
+            raise BenchError(f"{pragma}: {found}")
+    return timed_read(store, check)
 
 
 def py_bare_open(store):
-    start = time.perf_counter()
-    db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
-    try:
-        db.execute("SELECT count(*) FROM sqlite_master").fetchone()
-    finally:
-        db.close()
-    return time.perf_counter() - start
+    return timed_read(store, lambda db: db.execute("SELECT count(*) FROM sqlite_master").fetchone())
 
 
 SUMMARY_SELECT = (
@@ -329,39 +329,25 @@ SUMMARY_SELECT = (
 
 def py_job_lookup(store, job):
     """Store::job(name) and its Store::summary, as query selects a job."""
-    start = time.perf_counter()
-    db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
-    try:
+    def lookup(db):
         found = db.execute("SELECT id FROM jobs WHERE name = ? OR CAST(id AS TEXT) = ?",
                            (job, job)).fetchone()
         if found is None:
             raise BenchError(f"no job {job}")
         db.execute(SUMMARY_SELECT + "WHERE j.id = ?", found).fetchone()
-    finally:
-        db.close()
-    return time.perf_counter() - start
+    return timed_read(store, lookup)
 
 
 def py_unfinished_jobs(store):
     """Store::unfinished_jobs, what the coordinator reads first (after its log line)."""
-    start = time.perf_counter()
-    db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
-    try:
-        db.execute(SUMMARY_SELECT + "WHERE j.state = 'running' ORDER BY j.id").fetchall()
-    finally:
-        db.close()
-    return time.perf_counter() - start
+    return timed_read(store, lambda db: db.execute(
+        SUMMARY_SELECT + "WHERE j.state = 'running' ORDER BY j.id").fetchall())
 
 
 def py_all_jobs(store):
-    """Store::jobs, what query, report, export, sensitivity and diff read without --job."""
-    start = time.perf_counter()
-    db = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
-    try:
-        db.execute(SUMMARY_SELECT + "ORDER BY j.id").fetchall()
-    finally:
-        db.close()
-    return time.perf_counter() - start
+    """Store::jobs, every job's summary (what query, report, export, sensitivity and diff read
+    without --job before issue 27; they now read Store::latest_job's one)."""
+    return timed_read(store, lambda db: db.execute(SUMMARY_SELECT + "ORDER BY j.id").fetchall())
 
 
 # --- measuring ---
